@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.22)
+project(keel VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(KEEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KEEL_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -fno-math-errno)
+if(KEEL_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(KEEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# The default scene (dam break) is compiled into the binary so `keel run` needs no file.
+file(READ ${CMAKE_SOURCE_DIR}/cases/dam_break.toml KEEL_DEFAULT_SCENE)
+configure_file(app/default_scene.hpp.in ${CMAKE_BINARY_DIR}/generated/default_scene.hpp @ONLY)
+configure_file(app/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
+
+# sph/: the fluid core. Knows nothing of TOML, HDF5 or Bullet.
+file(GLOB KEEL_SPH_SOURCES CONFIGURE_DEPENDS sph/*.cpp sph/*/*.cpp)
+add_library(keel_sph STATIC ${KEEL_SPH_SOURCES})
+target_include_directories(keel_sph PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(keel_sph PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+
+# scene/ (TOML → Scene) and io/ (HDF5, XDMF, CSV, JSON) around the core.
+file(GLOB KEEL_APP_SOURCES CONFIGURE_DEPENDS scene/*.cpp io/*.cpp app/run.cpp)
+add_library(keel_app STATIC ${KEEL_APP_SOURCES})
+target_include_directories(keel_app PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
+target_link_libraries(keel_app PUBLIC keel_sph PkgConfig::TOMLPP CLI11::CLI11 ${HDF5_C_LIBRARIES})
+
+add_executable(keel app/main.cpp)
+target_link_libraries(keel PRIVATE keel_app)
+
+enable_testing()
+find_package(GTest REQUIRED)
+file(GLOB KEEL_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(keel_tests ${KEEL_TEST_SOURCES})
+target_link_libraries(keel_tests PRIVATE keel_app GTest::gtest_main)
+target_compile_definitions(keel_tests PRIVATE
+  KEEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" KEEL_BINARY="$<TARGET_FILE:keel>")
+add_dependencies(keel_tests keel)
+include(GoogleTest)
+gtest_discover_tests(keel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

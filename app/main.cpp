@@ -1,0 +1,34 @@
+// keel: 2D SPH with rigid bodies. Command-line entry point (CLI11).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/run.hpp"
+#include "version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"keel: 2D weakly-compressible SPH for fluid-solid problems"};
+  app.set_version_flag("--version", std::string("keel ") + KEEL_VERSION);
+  app.require_subcommand(1);
+
+  keel::RunOptions opt;
+  for (int k = 0; k < argc; ++k) opt.command_line += (k ? " " : "") + std::string(argv[k]);
+
+  auto* run = app.add_subcommand("run", "Run a scene (the built-in dam break if none is given)");
+  run->add_option("scene", opt.scene, "Scene file (TOML)");
+  run->add_option("--out,-o", opt.out, "Output folder (default out/<scene name>)");
+  run->add_option("--set,-s", opt.sets, "Override a scene key: KEY=VALUE, e.g. particles.dx=0.01")->take_all();
+  run->add_option("--threads,-t", opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_flag("!--no-progress", opt.progress, "No progress line");
+
+  auto* check = app.add_subcommand("check", "Validate a scene, print particle counts and effects, run nothing");
+  check->add_option("scene", opt.scene, "Scene file (TOML)")->required();
+  check->add_option("--set,-s", opt.sets, "Override a scene key: KEY=VALUE")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (run->parsed()) return keel::run_scene(opt);
+  return keel::check_scene(opt);
+}

@@ -1,0 +1,210 @@
+// `keel run` / `keel check`: load and validate the scene, build the simulation, step it to t_end
+// while writing series, snapshots and run.json; map failures to exit statuses.
+#include "app/run.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "default_scene.hpp"
+#include "io/output.hpp"
+#include "scene/scene_loader.hpp"
+#include "sph/effects/registry.hpp"
+#include "sph/probes.hpp"
+#include "sph/simulation.hpp"
+#include "version.hpp"
+
+namespace keel {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+Scene load(const RunOptions& opt) {
+  if (opt.scene.empty()) return load_scene_text(default_scene_text, "<built-in dam_break.toml>", opt.sets);
+  return load_scene_file(opt.scene, opt.sets);
+}
+
+std::string default_out(const RunOptions& opt) {
+  const std::string stem = opt.scene.empty() ? "dam_break" : fs::path(opt.scene).stem().string();
+  return (fs::path("out") / stem).string();
+}
+
+RunInfo base_info(const Simulation& sim, const RunOptions& opt) {
+  RunInfo r;
+  const auto& p = sim.particles();
+  r.n_fluid = p.count(Kind::fluid);
+  r.n_wall = p.count(Kind::wall);
+  r.n_body = p.count(Kind::body);
+  r.t_end = sim.scene().t_end;
+  r.threads = omp_get_max_threads();
+  r.effects = active_effects(sim.scene());
+  r.version = KEEL_VERSION;
+  r.scene_path = sim.scene().path;
+  r.command = opt.command_line;
+  return r;
+}
+
+void write_log(const std::string& dir, const Simulation& sim, const RunInfo& r) {
+  std::ofstream log(fs::path(dir) / "log.txt");
+  log << "keel " << KEEL_VERSION << "\ncommand: " << r.command << "\nscene: " << r.scene_path
+      << "\nparticles: fluid " << r.n_fluid << ", wall " << r.n_wall << "\nthreads: " << r.threads
+      << "\nh = " << sim.h() << " m, kernel support = " << sim.support() << " m\neffects:";
+  for (const auto& e : r.effects) log << ' ' << e;
+  log << "\n\n# resolved scene\n" << sim.scene().source_text << '\n';
+}
+
+class Progress {
+ public:
+  explicit Progress(bool on) : on_(on && isatty(STDERR_FILENO)), start_(Clock::now()), last_(start_) {}
+  void update(const Simulation& sim) {
+    if (!on_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = sim.steps() / wall, frac = sim.time() / sim.scene().t_end;
+    const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
+    std::fprintf(stderr, "\r  t = %.4f / %.4f s  step %ld  %.0f steps/s  ETA %.0f s   ", sim.time(),
+                 sim.scene().t_end, sim.steps(), rate, eta);
+  }
+  void done() const {
+    if (on_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_;
+  Clock::time_point start_, last_;
+};
+
+std::vector<std::string> series_columns(const Scene& s) {
+  std::vector<std::string> c = {"t", "dt", "kinetic_energy", "potential_energy", "fluid_mass"};
+  for (const auto& p : s.probes) c.push_back(p.name);
+  return c;
+}
+
+// Steps to t_end, writing series rows and snapshots at the scene's intervals.
+class Runner {
+ public:
+  Runner(Simulation& sim, const std::string& dir)
+      : sim_(sim), probes_(build_probes(sim.scene())), series_((fs::path(dir) / "series.csv").string(),
+                                                               series_columns(sim.scene())),
+        snaps_(dir) {}
+
+  void run(Progress& progress) {
+    record_series();
+    snaps_.write(sim_.time(), sim_.particles());
+    const Scene& s = sim_.scene();
+    double next_series = s.series_interval, next_snap = s.snapshot_interval;
+    while (sim_.time() < s.t_end - 1e-12) {
+      sim_.step();
+      if (sim_.time() >= next_series - 1e-12) {
+        record_series();
+        next_series += s.series_interval;
+      }
+      if (s.snapshot_interval > 0 && sim_.time() >= next_snap - 1e-12) {
+        snaps_.write(sim_.time(), sim_.particles());
+        next_snap += s.snapshot_interval;
+      }
+      progress.update(sim_);
+    }
+  }
+  void final_snapshot() { snaps_.write(sim_.time(), sim_.particles()); }
+  void record_series() {
+    const EnergyBudget e = sim_.energy();
+    row_ = {sim_.time(), sim_.last_dt(), e.kinetic, e.potential, e.fluid_mass};
+    probes_->sample(sim_.particles(), sim_.cells(), probe_values_);
+    row_.insert(row_.end(), probe_values_.begin(), probe_values_.end());
+    series_.row(row_);
+  }
+
+ private:
+  Simulation& sim_;
+  std::unique_ptr<ProbeSampler> probes_;
+  SeriesWriter series_;
+  SnapshotWriter snaps_;
+  std::vector<double> row_, probe_values_;
+};
+
+int bad_input(const std::exception& e) {
+  std::cerr << "keel: error: " << e.what() << '\n';
+  return 2;
+}
+
+}  // namespace
+
+int run_scene(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  std::unique_ptr<Simulation> sim;
+  std::string dir;
+  try {
+    const Scene scene = load(opt);
+    dir = opt.out.empty() ? default_out(opt) : opt.out;
+    prepare_output_dir(dir);
+    sim = std::make_unique<Simulation>(scene);
+  } catch (const SceneError& e) {
+    return bad_input(e);
+  } catch (const OutputError& e) {
+    return bad_input(e);
+  }
+  RunInfo info = base_info(*sim, opt);
+  info.status = "running";
+  write_run_json(dir, info);
+  write_log(dir, *sim, info);
+  std::cout << "keel: " << info.n_fluid << " fluid + " << info.n_wall << " wall particles, t_end = "
+            << info.t_end << " s, " << info.threads << " thread(s)\n";
+
+  Runner runner(*sim, dir);
+  Progress progress(opt.progress);
+  const auto start = Clock::now();
+  int status = 0;
+  try {
+    runner.run(progress);
+    info.status = "completed";
+  } catch (const NumericalFailure& e) {
+    progress.done();
+    runner.record_series();
+    std::cerr << "keel: numerical failure: " << e.what() << '\n';
+    info.status = "numerical_failure";
+    info.message = e.what();
+    status = 3;
+  }
+  progress.done();
+  runner.final_snapshot();
+  info.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  info.steps = sim->steps();
+  info.t_simulated = sim->time();
+  info.particle_steps_per_second =
+      info.wall_seconds > 0 ? static_cast<double>(sim->particles().size()) * info.steps / info.wall_seconds : 0;
+  write_run_json(dir, info);
+  std::cout << "keel: " << info.status << " at t = " << info.t_simulated << " s after " << info.steps
+            << " steps in " << info.wall_seconds << " s (" << info.particle_steps_per_second / 1e6
+            << " M particle-steps/s)\nkeel: results in " << fs::absolute(dir).string()
+            << " (run.json, series.csv, snapshots.xdmf, log.txt)\n";
+  return status;
+}
+
+int check_scene(const RunOptions& opt) {
+  try {
+    const Scene scene = load(opt);
+    const Simulation sim(scene);
+    const auto& p = sim.particles();
+    std::cout << "scene: " << scene.path << "\n  title: " << scene.title << "\n  particles: "
+              << p.count(Kind::fluid) << " fluid, " << p.count(Kind::wall) << " wall, " << p.size()
+              << " total\n  h = " << sim.h() << " m, support = " << sim.support() << " m, t_end = "
+              << scene.t_end << " s\n  effects:";
+    for (const auto& e : active_effects(scene)) std::cout << ' ' << e;
+    std::cout << "\n  probes:";
+    for (const auto& pr : scene.probes) std::cout << ' ' << pr.name << " (" << pr.type << ")";
+    std::cout << "\nscene OK\n";
+    return 0;
+  } catch (const SceneError& e) {
+    return bad_input(e);
+  }
+}
+
+}  // namespace keel

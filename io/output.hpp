@@ -1,0 +1,58 @@
+// Run output under --out DIR: run.json (written at start, updated at the end, always atomically),
+// series.csv (flushed each row), HDF5 snapshots with an XDMF index ParaView reads as a time
+// series, and log.txt. Everything on disk stays readable if the run dies at any point.
+#pragma once
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "sph/particles.hpp"
+
+namespace keel {
+
+// The output folder cannot be created or written: bad input (exit 2).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunInfo {
+  std::string status;   // "running", "completed", "numerical_failure", "error"
+  std::string message;
+  std::size_t n_fluid = 0, n_wall = 0, n_body = 0;
+  long steps = 0;
+  double t_simulated = 0, t_end = 0, wall_seconds = 0, particle_steps_per_second = 0;
+  int threads = 1;
+  std::vector<std::string> effects;
+  std::string version, scene_path, command;
+};
+
+// Creates DIR (and parents) and checks that it is writable.
+void prepare_output_dir(const std::string& dir);
+void write_run_json(const std::string& dir, const RunInfo& info);
+
+class SeriesWriter {
+ public:
+  SeriesWriter(const std::string& path, const std::vector<std::string>& columns);
+  void row(const std::vector<double>& values);
+
+ private:
+  std::ofstream out_;
+};
+
+class SnapshotWriter {
+ public:
+  explicit SnapshotWriter(const std::string& dir);  // writes DIR/snapshots/ and DIR/snapshots.xdmf
+  void write(double t, const Particles& p);
+  int count() const { return static_cast<int>(times_.size()); }
+
+ private:
+  void write_xdmf() const;
+  std::string dir_;
+  std::vector<double> times_;
+  std::vector<std::size_t> sizes_;
+};
+
+// Writes `text` to `path` through a temporary file and a rename, so readers never see half a file.
+void write_atomically(const std::string& path, const std::string& text);
+
+}  // namespace keel

@@ -1,0 +1,594 @@
+// Scene loader: TOML text → validated keel::Scene (schema in docs/scene.md).
+// Each read_* function below is the schema of one table. A Section wraps one TOML table and
+// rejects keys the schema does not list before anything is read, so a typo is reported as
+// an unknown key rather than silently replaced by a default.
+#include "scene/scene_loader.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+namespace keel {
+namespace {
+
+using Names = std::initializer_list<std::string_view>;
+
+// A constraint on a number, with the words that describe it in messages.
+struct Range {
+  std::string_view text;
+  bool (*ok)(double);
+};
+
+constexpr Range kAnyNumber{"a number", [](double) { return true; }};
+constexpr Range kPositive{"a positive number", [](double v) { return v > 0; }};
+constexpr Range kNonNegative{"a number >= 0", [](double v) { return v >= 0; }};
+constexpr Range kAboveOne{"a number > 1", [](double v) { return v > 1; }};
+constexpr Range kBetweenZeroAndOne{"a number in (0, 1)", [](double v) { return v > 0 && v < 1; }};
+constexpr Range kHOverDx{"a number in [1, 3]", [](double v) { return v >= 1 && v <= 3; }};
+constexpr Range kCfl{"a number in (0, 1]", [](double v) { return v > 0 && v <= 1; }};
+constexpr Range kSigma{"the integer 1 or 2", [](double v) { return v == 1 || v == 2; }};
+
+// Source path given to override values, so messages can tell them from file lines.
+constexpr std::string_view kOverrideSource = "--set";
+
+std::string join(Names names, bool quoted) {
+  std::string out;
+  for (std::string_view name : names) {
+    if (!out.empty()) out += ", ";
+    out += quoted ? "\"" + std::string(name) + "\"" : std::string(name);
+  }
+  return out;
+}
+
+std::string unit_suffix(std::string_view unit) {
+  return unit.empty() ? "" : " (" + std::string(unit) + ")";
+}
+
+std::string format(const Vec2& v) {
+  std::ostringstream os;
+  os << "[" << v[0] << ", " << v[1] << "]";
+  return os.str();
+}
+
+// The value as TOML, shortened so a long points array does not swamp the message.
+std::string render(const toml::node& node) {
+  constexpr std::size_t kMaxChars = 60;
+  std::ostringstream os;
+  node.visit([&os](const auto& concrete) { os << concrete; });
+  std::string text = os.str();
+  return text.size() > kMaxChars ? text.substr(0, kMaxChars) + "..." : text;
+}
+
+// Where a node came from: its line in the scene file, or the --set override that made it.
+std::string origin(const toml::node& node) {
+  const toml::source_region& source = node.source();
+  if (source.path && *source.path == kOverrideSource) return " (from --set)";
+  if (source.begin.line == 0) return "";
+  return " (line " + std::to_string(source.begin.line) + ")";
+}
+
+// "expected a positive number (m), not a string"
+std::string mismatch(const toml::node& node, const std::string& expected) {
+  std::ostringstream type;
+  type << node.type();
+  const std::string name = type.str();
+  const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return "expected " + expected + ", not " + (vowel ? "an " : "a ") + name;
+}
+
+// "file: key = value (line N): problem"; `node` is null for a missing key.
+[[noreturn]] void fail(const std::string& file, const std::string& key, const toml::node* node,
+                       const std::string& problem) {
+  std::string message = file + ": " + key;
+  if (node) {
+    if (!node->is_table()) message += " = " + render(*node);
+    message += origin(*node);
+  }
+  throw SceneError(message + ": " + problem);
+}
+
+std::optional<double> finite_number(const toml::node& node) {
+  // value<double>() also converts integers; it is empty for one a double cannot hold exactly.
+  const std::optional<double> value = node.is_number() ? node.value<double>() : std::nullopt;
+  return value && std::isfinite(*value) ? value : std::nullopt;
+}
+
+// One TOML table of the scene, known by its dotted name (e.g. "walls[2]"; "" for the root).
+class Section {
+ public:
+  Section(const toml::table& table, std::string name, std::string file)
+      : table_(&table), name_(std::move(name)), file_(std::move(file)) {}
+
+  const std::string& name() const { return name_; }
+
+  // Rejects the first key that is not in `allowed`, listing the allowed ones.
+  void allow(Names allowed) const {
+    for (const auto& [key, node] : *table_) {
+      if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
+        const std::string where = name_.empty() ? "at the top level" : "in " + name_;
+        fail(key.str(), "unknown key; allowed keys " + where + ": " + join(allowed, false));
+      }
+    }
+  }
+
+  // Typed reads: a missing key is an error unless a fallback is given.
+  std::optional<double> optional_number(std::string_view key, const Range& range,
+                                        std::string_view unit) const {
+    const std::string expected = std::string(range.text) + unit_suffix(unit);
+    const toml::node* node = find(key, false, expected);
+    if (!node) return std::nullopt;
+    if (!node->is_number()) fail(key, mismatch(*node, expected));
+    const std::optional<double> value = finite_number(*node);
+    if (!value || !range.ok(*value)) fail(key, "expected " + expected);
+    return value;
+  }
+
+  double number(std::string_view key, const Range& range, std::string_view unit,
+                std::optional<double> fallback = std::nullopt) const {
+    if (const std::optional<double> value = optional_number(key, range, unit)) return *value;
+    if (!fallback) missing(key, std::string(range.text) + unit_suffix(unit));
+    return *fallback;
+  }
+
+  int integer(std::string_view key, const Range& range, int fallback) const {
+    const toml::node* node = find(key, false, std::string(range.text));
+    if (!node) return fallback;
+    if (!node->is_integer()) fail(key, mismatch(*node, std::string(range.text)));
+    const int64_t value = *node->value<int64_t>();
+    if (!range.ok(static_cast<double>(value))) fail(key, "expected " + std::string(range.text));
+    return static_cast<int>(value);
+  }
+
+  std::string text(std::string_view key, std::optional<std::string> fallback = std::nullopt) const {
+    return string_value(key, fallback, "a string");
+  }
+
+  std::string choice(std::string_view key, Names options,
+                     std::optional<std::string> fallback = std::nullopt) const {
+    const std::string expected = "one of " + join(options, true);
+    std::string value = string_value(key, fallback, expected);
+    if (std::find(options.begin(), options.end(), value) == options.end())
+      fail(key, "expected " + expected);
+    return value;
+  }
+
+  bool flag(std::string_view key, bool fallback) const {
+    const toml::node* node = find(key, false, "true or false");
+    if (!node) return fallback;
+    if (!node->is_boolean()) fail(key, mismatch(*node, "true or false"));
+    return *node->value<bool>();
+  }
+
+  Vec2 pair(std::string_view key, std::string_view unit,
+            std::optional<Vec2> fallback = std::nullopt) const {
+    const std::string expected = "an [x, z] pair of numbers" + unit_suffix(unit);
+    const toml::node* node = find(key, !fallback, expected);
+    if (!node) return *fallback;
+    if (!node->is_array()) fail(key, mismatch(*node, expected));
+    const std::optional<Vec2> value = to_pair(*node);
+    if (!value) fail(key, "expected " + expected);
+    return *value;
+  }
+
+  std::vector<Vec2> pairs(std::string_view key, std::size_t min_count, std::string_view unit) const {
+    const std::string expected = "an array of at least " + std::to_string(min_count) +
+                                 " [x, z] pairs of numbers" + unit_suffix(unit);
+    const toml::node* node = find(key, true, expected);
+    if (!node->is_array()) fail(key, mismatch(*node, expected));
+    const toml::array* array = node->as_array();
+    if (array->size() < min_count) fail(key, "expected " + expected);
+    std::vector<Vec2> points;
+    for (const toml::node& element : *array) {
+      const std::optional<Vec2> point = to_pair(element);
+      if (!point) fail(key, "expected " + expected);
+      points.push_back(*point);
+    }
+    return points;
+  }
+
+  // The "min" and "max" corners of a box; max must exceed min in both components.
+  std::pair<Vec2, Vec2> box(std::string_view unit) const {
+    const Vec2 min = pair("min", unit), max = pair("max", unit);
+    if (!(max[0] > min[0] && max[1] > min[1]))
+      fail("max", "expected greater than " + dotted("min") + " = " + format(min) +
+                      " in both components");
+    return {min, max};
+  }
+
+  // A sub-table; an absent one reads as empty, so its keys take their defaults.
+  Section section(std::string_view key) const {
+    static const toml::table empty;
+    const toml::node* node = find(key, false, "a table");
+    if (node && !node->is_table()) fail(key, mismatch(*node, "a table"));
+    return Section(node ? *node->as_table() : empty, dotted(key), file_);
+  }
+
+  std::optional<Section> optional_section(std::string_view key) const {
+    if (!table_->contains(key)) return std::nullopt;
+    return section(key);
+  }
+
+  // The tables of an array of tables ([[key]]), named key[0], key[1], ...
+  std::vector<Section> sections(std::string_view key, std::size_t min_count) const {
+    const std::string expected = "at least " + std::to_string(min_count) + " [[" +
+                                 std::string(key) + "]] table(s)";
+    const toml::node* node = find(key, min_count > 0, expected);
+    if (!node) return {};
+    const toml::array* array = node->as_array();
+    if (!array) fail(key, mismatch(*node, "an array of tables ([[" + std::string(key) + "]])"));
+    if (array->size() < min_count) fail(key, "expected " + expected);
+    std::vector<Section> elements;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const std::string element = dotted(key) + "[" + std::to_string(i) + "]";
+      const toml::table* table = array->get(i)->as_table();
+      if (!table) keel::fail(file_, element, array->get(i), "expected a table");
+      elements.emplace_back(*table, element, file_);
+    }
+    return elements;
+  }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const {
+    keel::fail(file_, dotted(key), table_->get(key), problem);
+  }
+
+  // An error about this table as a whole (e.g. a fluid region outside the domain).
+  [[noreturn]] void fail_here(const std::string& problem) const {
+    keel::fail(file_, name_, table_, problem);
+  }
+
+ private:
+  std::string dotted(std::string_view key) const {
+    return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
+  }
+
+  // The node under `key`; null if it is absent and not `required`.
+  const toml::node* find(std::string_view key, bool required, const std::string& expected) const {
+    const toml::node* node = table_->get(key);
+    if (!node && required) missing(key, expected);
+    return node;
+  }
+
+  [[noreturn]] void missing(std::string_view key, const std::string& expected) const {
+    fail(key, "required key is missing; expected " + expected);
+  }
+
+  std::string string_value(std::string_view key, const std::optional<std::string>& fallback,
+                           const std::string& expected) const {
+    const toml::node* node = find(key, !fallback, expected);
+    if (!node) return *fallback;
+    if (!node->is_string()) fail(key, mismatch(*node, expected));
+    return node->as_string()->get();
+  }
+
+  static std::optional<Vec2> to_pair(const toml::node& node) {
+    const toml::array* array = node.as_array();
+    if (!array || array->size() != 2) return std::nullopt;
+    const std::optional<double> x = finite_number(*array->get(0));
+    const std::optional<double> z = finite_number(*array->get(1));
+    if (!x || !z) return std::nullopt;
+    return Vec2{*x, *z};
+  }
+
+  const toml::table* table_;
+  std::string name_;
+  std::string file_;
+};
+
+// ---- the schema, one table at a time; fallbacks are the defaults of keel::Scene ----
+
+void read_case(const Section& s, Scene& scene) {
+  s.allow({"title", "t_end"});
+  scene.title = s.text("title", "");
+  scene.t_end = s.number("t_end", kPositive, "s");
+}
+
+void read_particles(const Section& s, Scene& scene) {
+  s.allow({"dx", "h_over_dx", "kernel"});
+  scene.dx = s.number("dx", kPositive, "m");
+  scene.h_over_dx = s.number("h_over_dx", kHOverDx, "", scene.h_over_dx);
+  scene.kernel =
+      s.choice("kernel", {"wendland_c2", "cubic_spline", "quintic_spline", "gaussian"}, scene.kernel);
+}
+
+void read_fluid(const Section& s, Scene& scene) {
+  s.allow({"rho0", "c0", "gamma", "background_pressure"});
+  scene.rho0 = s.number("rho0", kPositive, "kg/m^3", scene.rho0);
+  scene.c0 = s.number("c0", kPositive, "m/s");
+  scene.gamma = s.number("gamma", kAboveOne, "", scene.gamma);
+  scene.background_pressure =
+      s.number("background_pressure", kNonNegative, "Pa", scene.background_pressure);
+}
+
+void read_viscosity(const Section& s, Scene& scene) {
+  s.allow({"model", "alpha", "beta"});
+  scene.viscosity = s.choice("model", {"artificial"});
+  scene.alpha = s.number("alpha", kNonNegative, "", scene.alpha);
+  scene.beta = s.number("beta", kNonNegative, "", scene.beta);
+}
+
+void read_density_diffusion(const Section& s, Scene& scene) {
+  s.allow({"model", "delta"});
+  scene.density_diffusion = s.choice("model", {"molteni_colagrossi", "fourtakas"});
+  scene.delta = s.number("delta", kNonNegative, "", scene.delta);
+}
+
+void read_physics(const Section& s, Scene& scene) {
+  s.allow({"gravity", "sigma", "boundary", "viscosity", "density_diffusion"});
+  scene.gravity = s.pair("gravity", "m/s^2", scene.gravity);
+  scene.sigma = s.integer("sigma", kSigma, scene.sigma);
+  scene.boundary = s.choice("boundary", {"dynamic", "adami"}, scene.boundary);
+  if (const auto viscosity = s.optional_section("viscosity")) read_viscosity(*viscosity, scene);
+  if (const auto diffusion = s.optional_section("density_diffusion"))
+    read_density_diffusion(*diffusion, scene);
+}
+
+void read_time(const Section& s, Scene& scene) {
+  s.allow({"integrator", "cfl", "dt"});
+  scene.integrator = s.choice("integrator", {"symplectic", "predictor_corrector"}, scene.integrator);
+  scene.cfl = s.number("cfl", kCfl, "", scene.cfl);
+  scene.dt_fixed = s.optional_number("dt", kPositive, "s");
+}
+
+void read_domain(const Section& s, Scene& scene) {
+  s.allow({"min", "max"});
+  std::tie(scene.domain_min, scene.domain_max) = s.box("m");
+}
+
+void read_failure(const Section& s, Scene& scene) {
+  s.allow({"density_min", "density_max"});
+  constexpr std::string_view kRatio = "ratio of rho0";
+  scene.density_min_ratio =
+      s.number("density_min", kBetweenZeroAndOne, kRatio, scene.density_min_ratio);
+  scene.density_max_ratio = s.number("density_max", kAboveOne, kRatio, scene.density_max_ratio);
+}
+
+void read_output(const Section& s, Scene& scene) {
+  s.allow({"snapshot_interval", "series_interval"});
+  scene.snapshot_interval = s.number("snapshot_interval", kNonNegative, "s", scene.snapshot_interval);
+  scene.series_interval = s.number("series_interval", kNonNegative, "s", scene.series_interval);
+}
+
+WallShape read_wall(const Section& s) {
+  WallShape wall;
+  wall.shape = s.choice("shape", {"box", "polyline", "arc"});
+  if (wall.shape == "box") {
+    s.allow({"shape", "min", "max", "open_top"});
+    std::tie(wall.min, wall.max) = s.box("m");
+    wall.open_top = s.flag("open_top", wall.open_top);
+  } else if (wall.shape == "polyline") {
+    s.allow({"shape", "points", "side"});
+    wall.points = s.pairs("points", 2, "m");
+    wall.side = s.choice("side", {"left", "right"}, "left");
+  } else {
+    s.allow({"shape", "center", "radius", "start_deg", "end_deg", "side"});
+    wall.center = s.pair("center", "m");
+    wall.radius = s.number("radius", kPositive, "m");
+    wall.start_deg = s.number("start_deg", kAnyNumber, "deg", wall.start_deg);
+    wall.end_deg = s.number("end_deg", kAnyNumber, "deg", wall.end_deg);
+    wall.side = s.choice("side", {"inside", "outside"}, "inside");
+  }
+  return wall;
+}
+
+FluidRegion read_fluid_region(const Section& s) {
+  FluidRegion region;
+  region.shape = s.choice("shape", {"rectangle", "polygon"});
+  if (region.shape == "rectangle") {
+    s.allow({"shape", "min", "max", "surface"});
+    std::tie(region.min, region.max) = s.box("m");
+  } else {
+    s.allow({"shape", "points", "surface"});
+    region.points = s.pairs("points", 3, "m");
+  }
+  region.surface = s.optional_number("surface", kAnyNumber, "m");
+  return region;
+}
+
+// Lower-left and upper-right corners of the region's bounding box.
+std::pair<Vec2, Vec2> bounding_box(const FluidRegion& region) {
+  if (region.shape == "rectangle") return {region.min, region.max};
+  Vec2 min = region.points.front(), max = min;
+  for (const Vec2& p : region.points) {
+    for (int axis = 0; axis < 2; ++axis) {
+      min[axis] = std::min(min[axis], p[axis]);
+      max[axis] = std::max(max[axis], p[axis]);
+    }
+  }
+  return {min, max};
+}
+
+// Particles seeded outside the domain would be lost at once, so refuse such regions.
+void check_inside_domain(const Section& s, const FluidRegion& region, const Scene& scene) {
+  const auto [min, max] = bounding_box(region);
+  const bool inside = min[0] >= scene.domain_min[0] && min[1] >= scene.domain_min[1] &&
+                      max[0] <= scene.domain_max[0] && max[1] <= scene.domain_max[1];
+  if (!inside)
+    s.fail_here("expected to lie inside the domain " + format(scene.domain_min) + " to " +
+                format(scene.domain_max) + ", but its bounding box is " + format(min) + " to " +
+                format(max));
+}
+
+Probe read_probe(const Section& s) {
+  const Names kMethods = {"mls", "shepard"};
+  Probe probe;
+  probe.name = s.text("name");
+  probe.type = s.choice("type", {"pressure", "height", "front", "wall_pressure"});
+  if (probe.type == "pressure") {
+    s.allow({"name", "type", "position", "method"});
+    probe.position = s.pair("position", "m");
+    probe.method = s.choice("method", kMethods, probe.method);
+  } else if (probe.type == "height") {
+    s.allow({"name", "type", "x"});
+    probe.x = s.number("x", kAnyNumber, "m");
+  } else if (probe.type == "front") {
+    s.allow({"name", "type", "z"});
+    probe.z = s.number("z", kAnyNumber, "m", probe.z);
+  } else {
+    s.allow({"name", "type", "from", "to", "method"});
+    probe.from = s.pair("from", "m");
+    probe.to = s.pair("to", "m");
+    probe.method = s.choice("method", kMethods, probe.method);
+  }
+  return probe;
+}
+
+void read_walls(const Section& root, Scene& scene) {
+  for (const Section& s : root.sections("walls", 0)) scene.walls.push_back(read_wall(s));
+}
+
+void read_fluid_regions(const Section& root, Scene& scene) {
+  for (const Section& s : root.sections("fluid_regions", 1)) {
+    scene.fluid.push_back(read_fluid_region(s));
+    check_inside_domain(s, scene.fluid.back(), scene);
+  }
+}
+
+// Probe names label output columns, so they must be unique and non-empty.
+void read_probes(const Section& root, Scene& scene) {
+  std::map<std::string, std::string> first_use;  // name → the probe that took it
+  for (const Section& s : root.sections("probes", 0)) {
+    Probe probe = read_probe(s);
+    if (probe.name.empty()) s.fail("name", "expected a non-empty string");
+    const auto [taken, fresh] = first_use.emplace(probe.name, s.name());
+    if (!fresh) s.fail("name", "expected a unique name; " + taken->second + " already uses it");
+    scene.probes.push_back(std::move(probe));
+  }
+}
+
+Scene read_scene(const Section& root) {
+  root.allow({"case", "particles", "fluid", "physics", "time", "domain", "failure", "output",
+              "walls", "fluid_regions", "probes"});
+  Scene scene;
+  read_case(root.section("case"), scene);
+  read_particles(root.section("particles"), scene);
+  read_fluid(root.section("fluid"), scene);
+  read_physics(root.section("physics"), scene);
+  read_time(root.section("time"), scene);
+  read_domain(root.section("domain"), scene);
+  read_failure(root.section("failure"), scene);
+  read_output(root.section("output"), scene);
+  read_walls(root, scene);
+  read_fluid_regions(root, scene);
+  read_probes(root, scene);
+  return scene;
+}
+
+// ---- parsing and --set overrides ----
+
+toml::table parse_document(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& error) {
+    const toml::source_position& at = error.source().begin;
+    throw SceneError(name + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                     ": malformed TOML: " + std::string(error.description()));
+  }
+}
+
+[[noreturn]] void bad_override(const std::string& file, const std::string& spec,
+                               const std::string& problem) {
+  throw SceneError(file + ": --set " + spec + ": " + problem);
+}
+
+// VALUE of "key=VALUE", parsed as the single entry of a one-line document.
+toml::table parse_override_value(const std::string& value, const std::string& spec,
+                                 const std::string& file) {
+  toml::table document;
+  try {
+    document = toml::parse("value = " + value, kOverrideSource);
+  } catch (const toml::parse_error& error) {
+    bad_override(file, spec, "VALUE is not a TOML value (strings need quotes): " +
+                                 std::string(error.description()));
+  }
+  if (document.size() != 1) bad_override(file, spec, "VALUE must be a single TOML value");
+  return document;
+}
+
+// The array element a numeric --set segment names; anything else cannot be stepped into.
+std::size_t element_index(const toml::node& node, const std::string& segment,
+                          const std::string& spec, const std::string& file) {
+  std::size_t index = 0;
+  const char* end = segment.data() + segment.size();
+  const auto [stop, error] = std::from_chars(segment.data(), end, index);
+  const toml::array* array = node.as_array();
+  if (!array || error != std::errc() || stop != end || index >= array->size())
+    bad_override(file, spec, "\"" + segment + "\" is neither a table key nor an existing array index");
+  return index;
+}
+
+// The node one segment of a --set key leads to: a table's entry (created if absent, so an
+// override can add an optional table) or, for a numeric segment, an array element.
+toml::node& step(toml::node& node, const std::string& segment, const std::string& spec,
+                 const std::string& file) {
+  if (toml::table* table = node.as_table()) return table->emplace<toml::table>(segment).first->second;
+  return *node.as_array()->get(element_index(node, segment, spec, file));
+}
+
+// Sets the last segment of a --set key: a table entry or an existing array element.
+void assign(toml::node& parent, const std::string& segment, toml::node&& value,
+            const std::string& spec, const std::string& file) {
+  if (toml::table* table = parent.as_table()) {
+    table->insert_or_assign(segment, std::move(value));
+    return;
+  }
+  const auto index = static_cast<std::ptrdiff_t>(element_index(parent, segment, spec, file));
+  toml::array& array = *parent.as_array();
+  array.replace(array.cbegin() + index, std::move(value));
+}
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> segments;
+  std::istringstream in(key);
+  for (std::string segment; std::getline(in, segment, '.');) segments.push_back(segment);
+  return segments;
+}
+
+void apply_override(toml::table& document, const std::string& spec, const std::string& file) {
+  const std::size_t equals = spec.find('=');
+  if (equals == std::string::npos || equals == 0) bad_override(file, spec, "expected dotted.key=VALUE");
+  toml::table value = parse_override_value(spec.substr(equals + 1), spec, file);
+  const std::vector<std::string> segments = split_key(spec.substr(0, equals));
+  toml::node* target = &document;
+  for (std::size_t i = 0; i + 1 < segments.size(); ++i) target = &step(*target, segments[i], spec, file);
+  assign(*target, segments.back(), std::move(*value.get("value")), spec, file);
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& name,
+                      const std::vector<std::string>& overrides) {
+  toml::table document = parse_document(text, name);
+  for (const std::string& spec : overrides) apply_override(document, spec, name);
+  Scene scene = read_scene(Section(document, "", name));
+  scene.path = name;
+  std::ostringstream resolved;
+  resolved << document;
+  scene.source_text = resolved.str();
+  return scene;
+}
+
+Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot read scene file: " + std::strerror(errno));
+  // A directory opens as a stream but yields nothing; say so rather than "missing key".
+  if (std::filesystem::is_directory(path))
+    throw SceneError(path + ": cannot read scene file: it is a directory");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_scene_text(text.str(), path, overrides);
+}
+
+}  // namespace keel

@@ -1,0 +1,63 @@
+// Generalised wall boundary of Adami, Hu & Adams (2012, JCP 231): each wall particle takes the
+// Shepard average of the surrounding fluid pressure plus the hydrostatic (and wall-acceleration)
+// correction, p_w = [Σ_f p_f W + (g − a_w)·Σ_f ρ_f r_wf W] / Σ_f W, and the density of that
+// pressure through the EOS. Tensile wall pressure is clipped to the background pressure so a
+// wall never pulls fluid (the same choice as the ρ ≥ ρ0 floor of the dynamic boundary).
+#pragma once
+#include <cmath>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+#include "sph/eos.hpp"
+#include "sph/particles.hpp"
+
+namespace keel {
+
+class WallPressurePass {
+ public:
+  virtual ~WallPressurePass() = default;
+  virtual void apply(Particles& p, const CellList& cells) = 0;
+};
+
+template <class Kernel>
+class AdamiWall final : public WallPressurePass {
+ public:
+  AdamiWall(Kernel k, TaitEos eos, double gx, double gz, std::size_t volume_field)
+      : kernel_(k), eos_(eos), gx_(gx), gz_(gz), volume_(volume_field) {}
+
+  void apply(Particles& p, const CellList& cells) override {
+    const std::size_t n = p.size();
+    const double r2max = kernel_.support() * kernel_.support();
+    const auto& vol = p.fields[volume_];
+#pragma omp parallel for schedule(static, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) continue;
+      double sw = 0, spw = 0, srx = 0, srz = 0;
+      const std::uint32_t c = cells.cell_of(i);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (std::uint32_t j = cells.row_begin(c, dz); j < cells.row_end(c, dz); ++j) {
+          if (p.kind[j] != static_cast<std::uint8_t>(Kind::fluid)) continue;
+          const double rx = p.x[i] - p.x[j], rz = p.z[i] - p.z[j], r2 = rx * rx + rz * rz;
+          if (r2 >= r2max) continue;
+          const double w = kernel_.w(std::sqrt(r2));
+          sw += w;
+          spw += p.p[j] * w;
+          srx += p.rho[j] * rx * w;
+          srz += p.rho[j] * rz * w;
+        }
+      // fixed walls: a_w = 0 (moving bodies pass their acceleration in a later issue)
+      const double pw = sw > 0 ? (spw + gx_ * srx + gz_ * srz) / sw : eos_.p_background;
+      p.p[i] = std::max(pw, eos_.p_background);
+      p.rho[i] = eos_.density(p.p[i]);
+      p.m[i] = p.rho[i] * vol[i];
+    }
+  }
+
+ private:
+  Kernel kernel_;
+  TaitEos eos_;
+  double gx_, gz_;
+  std::size_t volume_;
+};
+
+}  // namespace keel

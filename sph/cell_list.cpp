@@ -1,0 +1,58 @@
+// Counting-sort cell list; see cell_list.hpp.
+#include "sph/cell_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace keel {
+
+CellList::CellList(double xmin, double zmin, double xmax, double zmax, double cell)
+    : cell_(cell), inv_cell_(1.0 / cell) {
+  // one ghost cell on each side, plus one so the row range end (c+2) stays in the array
+  x0_ = xmin - cell;
+  z0_ = zmin - cell;
+  nx_ = static_cast<int>(std::ceil((xmax - xmin) * inv_cell_)) + 3;
+  nz_ = static_cast<int>(std::ceil((zmax - zmin) * inv_cell_)) + 3;
+  start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
+  count_.assign(static_cast<std::size_t>(nx_) * nz_, 0);
+}
+
+std::uint32_t CellList::locate(double x, double z) const {
+  const int cx = std::clamp(static_cast<int>(std::floor((x - x0_) * inv_cell_)), 1, nx_ - 2);
+  const int cz = std::clamp(static_cast<int>(std::floor((z - z0_) * inv_cell_)), 1, nz_ - 2);
+  return static_cast<std::uint32_t>(cz * nx_ + cx);
+}
+
+template <class T>
+void CellList::permute(std::vector<T>& v, std::vector<T>& scratch) const {
+  if (v.empty()) return;
+  scratch.resize(v.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) scratch[k] = v[order_[k]];
+  v.swap(scratch);
+}
+
+void CellList::sort(Particles& p) {
+  const std::size_t n = p.size();
+  cell_idx_.resize(n);
+  order_.resize(n);
+  std::fill(count_.begin(), count_.end(), 0u);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_idx_[i] = locate(p.x[i], p.z[i]);
+    ++count_[cell_idx_[i]];
+  }
+  start_[0] = 0;
+  for (std::size_t c = 0; c < count_.size(); ++c) start_[c + 1] = start_[c] + count_[c];
+  // stable scatter: count_ becomes the write cursor of each cell
+  for (std::size_t c = 0; c < count_.size(); ++c) count_[c] = start_[c];
+  for (std::size_t i = 0; i < n; ++i) order_[count_[cell_idx_[i]]++] = static_cast<std::uint32_t>(i);
+
+  for (auto* v : {&p.x, &p.z, &p.vx, &p.vz, &p.rho, &p.p, &p.m, &p.ax, &p.az, &p.drho,
+                  &p.x0, &p.z0, &p.vx0, &p.vz0, &p.rho0})
+    permute(*v, scratch_d_);
+  for (auto& v : p.fields) permute(v, scratch_d_);
+  permute(p.kind, scratch_u8_);
+  permute(p.id, scratch_i64_);
+  permute(cell_idx_, scratch_u32_);
+}
+
+}  // namespace keel

@@ -1,0 +1,23 @@
+// Tait equation of state (seed Eq. 13; Tait 1888, Monaghan 1994) and the exact hydrostatic
+// density profile it implies (seed §2.3: ρ(d) = ρ0 [1 + (γ−1) g d / c0²]^(1/(γ−1))).
+#pragma once
+#include <cmath>
+
+namespace keel {
+
+struct TaitEos {
+  double rho0, c0, gamma, p_background;
+  double b() const { return rho0 * c0 * c0 / gamma; }
+
+  double pressure(double rho) const { return b() * (std::pow(rho / rho0, gamma) - 1.0) + p_background; }
+  double density(double p) const {
+    return rho0 * std::pow((p - p_background) / b() + 1.0, 1.0 / gamma);
+  }
+  double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+  // density at depth d below the free surface under gravity g (> 0)
+  double hydrostatic_density(double g, double d) const {
+    return rho0 * std::pow(1.0 + (gamma - 1.0) * g * d / (c0 * c0), 1.0 / (gamma - 1.0));
+  }
+};
+
+}  // namespace keel

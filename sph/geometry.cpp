@@ -1,0 +1,187 @@
+// Particle generation; see geometry.hpp. Wall particles sit at (k + ½) dx behind the wall
+// surface and fluid particles (i + ½) dx inside their region, so both fill their volume dx².
+#include "sph/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <unordered_map>
+
+namespace keel {
+namespace {
+
+struct Point { double x, z; };
+
+int steps(double length, double dx) { return std::max(1, static_cast<int>(std::lround(length / dx))); }
+
+void box_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
+  const double x0 = w.min[0], z0 = w.min[1], x1 = w.max[0], z1 = w.max[1];
+  const int nx = steps(x1 - x0, dx) + 2 * layers, nz = steps(z1 - z0, dx);
+  const double sz = (z1 - z0) / nz;
+  for (int k = 0; k < layers; ++k) {
+    const double off = (k + 0.5) * dx;
+    for (int i = 0; i < nx; ++i) {  // floor (and lid) rows run under the side walls: corners
+      const double x = x0 - layers * dx + (i + 0.5) * (x1 - x0 + 2 * layers * dx) / nx;
+      out.push_back({x, z0 - off});
+      if (!w.open_top) out.push_back({x, z1 + off});
+    }
+    for (int j = 0; j < nz; ++j) {
+      out.push_back({x0 - off, z0 + (j + 0.5) * sz});
+      out.push_back({x1 + off, z0 + (j + 0.5) * sz});
+    }
+  }
+}
+
+void polyline_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
+  const double side = w.side == "left" ? 1.0 : -1.0;
+  for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
+    const double ax = w.points[s][0], az = w.points[s][1];
+    const double ex = w.points[s + 1][0] - ax, ez = w.points[s + 1][1] - az;
+    const double len = std::hypot(ex, ez);
+    const double tx = ex / len, tz = ez / len, nx = -tz * side, nz = tx * side;  // left normal
+    const int n = steps(len, dx);
+    for (int k = 0; k < layers; ++k)
+      for (int i = 0; i < n; ++i) {
+        const double u = (i + 0.5) * len / n, off = (k + 0.5) * dx;
+        out.push_back({ax + u * tx + off * nx, az + u * tz + off * nz});
+      }
+  }
+}
+
+void arc_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
+  const double a0 = w.start_deg * std::numbers::pi / 180.0, a1 = w.end_deg * std::numbers::pi / 180.0;
+  const double dir = w.side == "outside" ? 1.0 : -1.0;
+  for (int k = 0; k < layers; ++k) {
+    const double r = w.radius + dir * (k + 0.5) * dx;
+    const int n = steps(std::abs(a1 - a0) * r, dx);
+    for (int i = 0; i < n; ++i) {
+      const double a = a0 + (i + 0.5) * (a1 - a0) / n;
+      out.push_back({w.center[0] + r * std::cos(a), w.center[1] + r * std::sin(a)});
+    }
+  }
+}
+
+bool inside_polygon(const std::vector<Vec2>& poly, double x, double z) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto& a = poly[i];
+    const auto& b = poly[j];
+    if ((a[1] > z) != (b[1] > z) && x < (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+  }
+  return in;
+}
+
+void bounding_box(const FluidRegion& r, Vec2& lo, Vec2& hi) {
+  lo = r.min, hi = r.max;
+  if (r.shape != "polygon") return;
+  lo = hi = r.points.front();
+  for (const auto& q : r.points)
+    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], q[d]), hi[d] = std::max(hi[d], q[d]);
+}
+
+void region_lattice(const FluidRegion& r, double dx, std::vector<Point>& out) {
+  Vec2 lo, hi;
+  bounding_box(r, lo, hi);
+  const int nx = steps(hi[0] - lo[0], dx), nz = steps(hi[1] - lo[1], dx);
+  for (int j = 0; j < nz; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = lo[0] + (i + 0.5) * dx, z = lo[1] + (j + 0.5) * dx;
+      if (r.shape == "rectangle" || inside_polygon(r.points, x, z)) out.push_back({x, z});
+    }
+}
+
+double region_surface(const FluidRegion& r) {
+  if (r.surface) return *r.surface;
+  if (r.shape == "rectangle") return r.max[1];
+  double top = r.points.front()[1];
+  for (const auto& q : r.points) top = std::max(top, q[1]);
+  return top;
+}
+
+// Hash grid of cell dx used to find close pairs between point sets in O(N).
+class PointHash {
+ public:
+  PointHash(const std::vector<Point>& pts, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < pts.size(); ++i) map_[key(pts[i].x, pts[i].z)].push_back(i);
+  }
+  // index of a point of the set closer than `r` to (x, z), or -1
+  long near(const std::vector<Point>& pts, double x, double z, double r) const {
+    const long cx = ix(x), cz = ix(z);
+    for (long a = cx - 1; a <= cx + 1; ++a)
+      for (long b = cz - 1; b <= cz + 1; ++b) {
+        auto it = map_.find(pack(a, b));
+        if (it == map_.end()) continue;
+        for (auto i : it->second)
+          if (std::hypot(pts[i].x - x, pts[i].z - z) < r) return static_cast<long>(i);
+      }
+    return -1;
+  }
+
+ private:
+  long ix(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static long long pack(long a, long b) { return (static_cast<long long>(a) << 32) ^ (b & 0xffffffffLL); }
+  long long key(double x, double z) const { return pack(ix(x), ix(z)); }
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> map_;
+};
+
+std::string where(double x, double z) {
+  std::ostringstream s;
+  s << "(" << x << ", " << z << ")";
+  return s.str();
+}
+
+}  // namespace
+
+int wall_layers(double support, double dx) { return static_cast<int>(std::ceil(support / dx - 1e-9)); }
+
+void build_particles(const Scene& s, const TaitEos& eos, double support, Particles& p) {
+  const double dx = s.dx, g = std::hypot(s.gravity[0], s.gravity[1]);
+  const int layers = wall_layers(support, dx);
+
+  std::vector<Point> wall;
+  for (const auto& w : s.walls) {
+    std::vector<Point> pts;
+    if (w.shape == "box") box_layers(w, dx, layers, pts);
+    else if (w.shape == "polyline") polyline_layers(w, dx, layers, pts);
+    else arc_layers(w, dx, layers, pts);
+    PointHash existing(wall, dx);
+    for (const auto& q : pts)
+      if (existing.near(wall, q.x, q.z, 0.5 * dx) < 0) wall.push_back(q);
+  }
+
+  PointHash wall_hash(wall, dx);
+  for (std::size_t r = 0; r < s.fluid.size(); ++r) {
+    std::vector<Point> pts;
+    region_lattice(s.fluid[r], dx, pts);
+    const double surface = region_surface(s.fluid[r]);
+    const std::string key = "fluid_regions[" + std::to_string(r) + "]";
+    if (pts.empty())
+      throw SceneError(s.path + ": " + key + ": region holds no particle at dx = " + std::to_string(dx));
+    for (const auto& q : pts) {
+      if (q.x < s.domain_min[0] || q.x > s.domain_max[0] || q.z < s.domain_min[1] || q.z > s.domain_max[1])
+        throw SceneError(s.path + ": " + key + ": fluid at " + where(q.x, q.z) + " lies outside the domain");
+      if (wall_hash.near(wall, q.x, q.z, 0.75 * dx) >= 0)
+        throw SceneError(s.path + ": " + key + ": fluid at " + where(q.x, q.z) +
+                         " overlaps a wall (closer than 0.75 dx to a wall particle)");
+      const double rho = eos.hydrostatic_density(g, surface - q.z);
+      p.add(q.x, q.z, rho, rho * dx * dx, Kind::fluid);
+    }
+  }
+  // walls next to a fluid region start at the hydrostatic density of its depth
+  const double reach = (layers + 1) * dx;
+  for (const auto& q : wall) {
+    double depth = 0;
+    for (const auto& r : s.fluid) {
+      Vec2 lo, hi;
+      bounding_box(r, lo, hi);
+      if (q.x > lo[0] - reach && q.x < hi[0] + reach && q.z > lo[1] - reach && q.z < hi[1] + reach)
+        depth = std::max(depth, region_surface(r) - q.z);
+    }
+    const double rho = eos.hydrostatic_density(g, depth);
+    p.add(q.x, q.z, rho, rho * dx * dx, Kind::wall);
+  }
+}
+
+}  // namespace keel

@@ -1,0 +1,118 @@
+// The fused fluid interaction pass: continuity (seed Eq. 11), momentum (Eq. 12) with the σ
+// formulation, the viscosity and the density diffusion a scene names, in one gather loop over
+// the cell rows. Compiled once per (kernel, viscosity, diffusion): an effect the scene does not
+// name is an empty type here and costs nothing in the loop.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+#include "sph/eos.hpp"
+#include "sph/particles.hpp"
+
+namespace keel {
+
+// What the time-step control needs from a pass.
+struct RateStats {
+  double max_accel = 0;   // max |a| over fluid
+  double max_mu = 0;      // max h |v_ab·r_ab| / (r² + η²) over pairs
+  double max_sound = 0;   // max sound speed over fluid
+};
+
+struct FluidParams {
+  TaitEos eos;
+  double h;
+  double gx, gz;
+  int sigma;               // 2: Monaghan 1992; 1: Colagrossi & Landrini 2003
+  bool walls_evolve;       // dynamic boundary particles integrate continuity (Crespo 2007)
+};
+
+class InteractionPass {
+ public:
+  virtual ~InteractionPass() = default;
+  // Fills p.ax, p.az, p.drho from the current state. p.p must be current.
+  virtual RateStats compute(Particles& p, const CellList& cells) = 0;
+};
+
+template <class Kernel, class Viscosity, class Diffusion>
+class FusedInteraction final : public InteractionPass {
+ public:
+  FusedInteraction(const FluidParams& fp, Kernel k, Viscosity v, Diffusion d)
+      : fp_(fp), kernel_(k), visc_(v), diff_(d) {}
+
+  RateStats compute(Particles& p, const CellList& cells) override {
+    prepare(p);
+    const std::size_t n = p.size();
+    const double r2max = kernel_.support() * kernel_.support();
+    const double h = fp_.h, eta2 = 0.01 * h * h;
+    double max_a2 = 0, max_mu = 0, max_c = 0;
+#pragma omp parallel for schedule(static, 256) reduction(max : max_a2, max_mu, max_c)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool fluid = p.kind[i] == static_cast<std::uint8_t>(Kind::fluid);
+      if (!fluid && !fp_.walls_evolve) {
+        p.ax[i] = p.az[i] = p.drho[i] = 0;
+        continue;
+      }
+      const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i];
+      const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], inv_wi = 1.0 / wi, ci = c_[i];
+      double ax = 0, az = 0, drho = 0, mu_i = 0;
+      const std::uint32_t c = cells.cell_of(i);
+      for (int dz = -1; dz <= 1; ++dz) {
+        const std::uint32_t jb = cells.row_begin(c, dz), je = cells.row_end(c, dz);
+        for (std::uint32_t j = jb; j < je; ++j) {
+          const double rx = xi - p.x[j], rz = zi - p.z[j];
+          const double r2 = rx * rx + rz * rz;
+          if (r2 >= r2max || r2 < 1e-24) continue;
+          const double f = kernel_.f(std::sqrt(r2));
+          const double vrx = vxi - p.vx[j], vrz = vzi - p.vz[j];
+          const double vr = vrx * rx + vrz * rz;
+          const double mj = p.m[j];
+          const double fluid_j = p.kind[j] == static_cast<std::uint8_t>(Kind::fluid) ? 1.0 : 0.0;
+          drho += mj * w_[j] * inv_wi * vr * f;
+          mu_i = std::max(mu_i, std::abs(h * vr / (r2 + eta2)));
+          if (!fluid) continue;  // dynamic wall particle: continuity only
+          drho += fluid_j * diff_.rate(rhoi, p.rho[j], f, mj / p.rho[j], fp_.gx * rx + fp_.gz * rz);
+          const double coef = mj * (ui * w_[j] + wi * u_[j] +
+                                    visc_.pi(vr, r2, rhoi, p.rho[j], ci, c_[j])) * f;
+          ax -= coef * rx;
+          az -= coef * rz;
+        }
+      }
+      p.drho[i] = drho;
+      max_mu = std::max(max_mu, mu_i);
+      if (fluid) {
+        p.ax[i] = ax + fp_.gx;
+        p.az[i] = az + fp_.gz;
+        max_a2 = std::max(max_a2, p.ax[i] * p.ax[i] + p.az[i] * p.az[i]);
+        max_c = std::max(max_c, ci);
+      } else {
+        p.ax[i] = p.az[i] = 0;
+      }
+    }
+    return {std::sqrt(max_a2), max_mu, max_c};
+  }
+
+ private:
+  // Per-particle factors of the σ formulation: the pressure term of Eq. 12 is
+  // u_a w_b + w_a u_b with u = p/ρ^σ, w = ρ^(σ−2); continuity weighs m_b by w_b / w_a.
+  void prepare(const Particles& p) {
+    const std::size_t n = p.size();
+    u_.resize(n), w_.resize(n), c_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = p.rho[i];
+      w_[i] = fp_.sigma == 2 ? 1.0 : 1.0 / r;
+      u_[i] = p.p[i] * (fp_.sigma == 2 ? 1.0 / (r * r) : 1.0 / r);
+      c_[i] = fp_.eos.sound_speed(r);
+    }
+  }
+
+  FluidParams fp_;
+  Kernel kernel_;
+  Viscosity visc_;
+  Diffusion diff_;
+  std::vector<double> u_, w_, c_;
+};
+
+}  // namespace keel

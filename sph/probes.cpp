@@ -1,0 +1,129 @@
+// Probe sampling; see probes.hpp. Compiled once per kernel through the registry's kernel choice.
+#include "sph/probes.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include "sph/kernels/kernels.hpp"
+
+namespace keel {
+namespace {
+
+bool is_fluid(const Particles& p, std::size_t j) { return p.kind[j] == static_cast<std::uint8_t>(Kind::fluid); }
+
+template <class Kernel>
+class Probes final : public ProbeSampler {
+ public:
+  Probes(const Scene& s, Kernel k) : scene_(s), kernel_(k) {}
+
+  void sample(const Particles& p, const CellList& cells, std::vector<double>& out) const override {
+    out.resize(scene_.probes.size());
+    for (std::size_t k = 0; k < scene_.probes.size(); ++k) out[k] = value(scene_.probes[k], p, cells);
+  }
+
+  // Shepard: Σ p W V / Σ W V. MLS: linear fit p ≈ β0 + β1 Δx + β2 Δz weighted by W V, value β0
+  // (exact for linear fields, so it extrapolates to a wall); Shepard where the fit is singular.
+  double pressure_at(const Particles& p, const CellList& cells, double x, double z, bool mls) const override {
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for_fluid_near(p, cells, x, z, [&](std::size_t j, double w) {
+      const double v = w * p.m[j] / p.rho[j];
+      const Eigen::Vector3d q(1.0, p.x[j] - x, p.z[j] - z);
+      a += v * q * q.transpose();
+      b += v * p.p[j] * q;
+    });
+    if (a(0, 0) <= 0) return 0.0;
+    if (mls) {
+      const double scale = scene_.dx * scene_.dx;
+      Eigen::Matrix3d an = a;
+      an.block<2, 2>(1, 1) /= scale;  // conditioning is judged on a dimensionless matrix
+      an.block<1, 2>(0, 1) /= std::sqrt(scale);
+      an.block<2, 1>(1, 0) /= std::sqrt(scale);
+      if (std::abs(an.determinant()) > 1e-6 * std::pow(an(0, 0), 3)) return a.ldlt().solve(b)(0);
+    }
+    return b(0) / a(0, 0);
+  }
+
+ private:
+  template <class F>
+  void for_fluid_near(const Particles& p, const CellList& cells, double x, double z, F&& f) const {
+    const double r2max = kernel_.support() * kernel_.support();
+    const std::uint32_t c = cells.locate(x, z);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (std::uint32_t j = cells.row_begin(c, dz); j < cells.row_end(c, dz); ++j) {
+        if (!is_fluid(p, j)) continue;
+        const double rx = x - p.x[j], rz = z - p.z[j], r2 = rx * rx + rz * rz;
+        if (r2 < r2max) f(j, kernel_.w(std::sqrt(r2)));
+      }
+  }
+
+  double colour(const Particles& p, const CellList& cells, double x, double z) const {
+    double c = 0;
+    for_fluid_near(p, cells, x, z, [&](std::size_t j, double w) { c += w * p.m[j] / p.rho[j]; });
+    return c;
+  }
+
+  // Water height at x: the highest point of the vertical line where the fluid colour
+  // function Σ V W reaches ½ (the free surface of a kernel-smoothed indicator).
+  double height(const Particles& p, const CellList& cells, double x) const {
+    const double step = 0.25 * scene_.dx;
+    for (double z = scene_.domain_max[1]; z >= scene_.domain_min[1]; z -= step) {
+      const double c = colour(p, cells, x, z);
+      if (c < 0.5) continue;
+      const double above = colour(p, cells, x, z + step);
+      return z + step * (c - 0.5) / std::max(c - above, 1e-12);
+    }
+    return scene_.domain_min[1];
+  }
+
+  // Surge front: rightmost fluid particle within 3 dx of the floor line z, plus half a spacing.
+  double front(const Particles& p, double z) const {
+    double xf = -1e300;
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (is_fluid(p, j) && p.z[j] <= z + 3.0 * scene_.dx) xf = std::max(xf, p.x[j]);
+    return xf + 0.5 * scene_.dx;
+  }
+
+  // Trapezoidal integral of the interpolated pressure along the segment (N per metre of depth).
+  double wall_force(const Probe& pr, const Particles& p, const CellList& cells) const {
+    const double len = std::hypot(pr.to[0] - pr.from[0], pr.to[1] - pr.from[1]);
+    const int n = std::max(2, static_cast<int>(std::ceil(len / (0.5 * scene_.dx))));
+    double sum = 0;
+    for (int k = 0; k <= n; ++k) {
+      const double s = static_cast<double>(k) / n;
+      const double pk = pressure_at(p, cells, pr.from[0] + s * (pr.to[0] - pr.from[0]),
+                                    pr.from[1] + s * (pr.to[1] - pr.from[1]), pr.method == "mls");
+      sum += (k == 0 || k == n ? 0.5 : 1.0) * pk;
+    }
+    return sum * len / n;
+  }
+
+  double value(const Probe& pr, const Particles& p, const CellList& cells) const {
+    if (pr.type == "pressure") return pressure_at(p, cells, pr.position[0], pr.position[1], pr.method == "mls");
+    if (pr.type == "height") return height(p, cells, pr.x);
+    if (pr.type == "front") return front(p, pr.z);
+    return wall_force(pr, p, cells);
+  }
+
+  Scene scene_;
+  Kernel kernel_;
+};
+
+template <class Kernel>
+std::unique_ptr<ProbeSampler> make(const Scene& s, double h) {
+  return std::make_unique<Probes<Kernel>>(s, Kernel(h));
+}
+
+}  // namespace
+
+std::unique_ptr<ProbeSampler> build_probes(const Scene& s) {
+  const double h = s.h_over_dx * s.dx;
+  if (s.kernel == "cubic_spline") return make<CubicSpline>(s, h);
+  if (s.kernel == "quintic_spline") return make<QuinticSpline>(s, h);
+  if (s.kernel == "gaussian") return make<Gaussian>(s, h);
+  return make<WendlandC2>(s, h);
+}
+
+}  // namespace keel

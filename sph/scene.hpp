@@ -1,0 +1,92 @@
+// Scene: the validated, plain-data description of one run (SI units, 2D x–z, z up).
+// sph/ consumes it; scene/ fills it from a TOML file. No parsing lives here.
+#pragma once
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace keel {
+
+using Vec2 = std::array<double, 2>;
+
+struct WallShape {
+  std::string shape;            // "box", "polyline", "arc"
+  // box: interior [min, max]; layers outside; open_top leaves the lid off
+  Vec2 min{0, 0}, max{0, 0};
+  bool open_top = true;
+  // polyline: layers on `side` ("left"/"right") of the direction of travel
+  std::vector<Vec2> points;
+  std::string side = "left";    // arc: "inside"/"outside" of the circle
+  // arc: centre, radius, angles in degrees (anticlockwise from +x)
+  Vec2 center{0, 0};
+  double radius = 0, start_deg = 0, end_deg = 360;
+};
+
+struct FluidRegion {
+  std::string shape;            // "rectangle", "polygon"
+  Vec2 min{0, 0}, max{0, 0};
+  std::vector<Vec2> points;
+  std::optional<double> surface;  // free-surface height for hydrostatics; default: top of region
+};
+
+struct Probe {
+  std::string name;
+  std::string type;             // "pressure", "height", "front", "wall_pressure"
+  Vec2 position{0, 0};          // pressure
+  std::string method = "mls";   // pressure, wall_pressure: "mls" or "shepard"
+  double x = 0;                 // height gauge abscissa
+  double z = 0;                 // front: height of the scan line
+  Vec2 from{0, 0}, to{0, 0};    // wall_pressure segment
+};
+
+// Bad input: the message names the file, the key and what was expected (exit status 2).
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Scene {
+  std::string path;             // file it came from ("<built-in>" for the default)
+  std::string title;
+  std::string source_text;      // resolved scene, echoed in the log
+  double t_end = 0;
+
+  // [particles]
+  double dx = 0;
+  double h_over_dx = 1.3;
+  std::string kernel = "wendland_c2";
+
+  // [fluid]
+  double rho0 = 1000, c0 = 0, gamma = 7, background_pressure = 0;
+
+  // [physics]
+  Vec2 gravity{0, -9.81};
+  int sigma = 2;                        // Eq. 11-12: 2 Monaghan 1992, 1 Colagrossi & Landrini 2003
+  std::string boundary = "dynamic";     // "dynamic" (Crespo 2007) or "adami" (Adami 2012)
+  std::string viscosity;                // "" = none, "artificial"
+  double alpha = 0.01, beta = 0.0;
+  std::string density_diffusion;        // "" = none, "molteni_colagrossi", "fourtakas"
+  double delta = 0.1;
+
+  // [time]
+  std::string integrator = "symplectic";  // or "predictor_corrector"
+  double cfl = 0.2;
+  std::optional<double> dt_fixed;         // fixed step, for tests and studies
+
+  // [domain]
+  Vec2 domain_min{0, 0}, domain_max{0, 0};
+
+  // [failure]: density band as a ratio of rho0
+  double density_min_ratio = 0.5, density_max_ratio = 1.5;
+
+  // [output]
+  double snapshot_interval = 0;   // 0 = no snapshots besides the first and last
+  double series_interval = 0;     // 0 = every step
+
+  std::vector<WallShape> walls;
+  std::vector<FluidRegion> fluid;
+  std::vector<Probe> probes;
+};
+
+}  // namespace keel

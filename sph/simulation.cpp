@@ -1,0 +1,124 @@
+// Simulation step and health checks; see simulation.hpp.
+#include "sph/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "sph/effects/registry.hpp"
+#include "sph/geometry.hpp"
+
+namespace keel {
+namespace {
+
+FluidParams fluid_params(const Scene& s) {
+  FluidParams f{};
+  f.eos = TaitEos{s.rho0, s.c0, s.gamma, s.background_pressure};
+  f.h = s.h_over_dx * s.dx;
+  f.gx = s.gravity[0];
+  f.gz = s.gravity[1];
+  f.sigma = s.sigma;
+  f.walls_evolve = s.boundary == "dynamic";
+  return f;
+}
+
+// Grid box: the domain, grown to hold every wall particle.
+CellList make_cells(const Scene& s, const Particles& p, double support) {
+  double x0 = s.domain_min[0], z0 = s.domain_min[1], x1 = s.domain_max[0], z1 = s.domain_max[1];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x0 = std::min(x0, p.x[i]), x1 = std::max(x1, p.x[i]);
+    z0 = std::min(z0, p.z[i]), z1 = std::max(z1, p.z[i]);
+  }
+  return CellList(x0, z0, x1, z1, support);
+}
+
+Particles generate(const Scene& s, const TaitEos& eos, double support) {
+  Particles p;
+  build_particles(s, eos, support, p);
+  return p;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene),
+      fp_(fluid_params(scene)),
+      support_(kernel_support(scene)),
+      p_(generate(scene, fp_.eos, support_)),
+      cells_(make_cells(scene, p_, support_)) {
+  interaction_ = build_interaction(scene_, fp_);
+  integrator_ = build_integrator(scene_.integrator, scene_.rho0, fp_.walls_evolve);
+  if (scene_.boundary == "adami") {
+    const std::size_t vol = p_.add_field();
+    for (std::size_t i = 0; i < p_.size(); ++i) p_.fields[vol][i] = p_.m[i] / p_.rho[i];
+    wall_pass_ = build_wall_pass(scene_, fp_, vol);
+  }
+  p_.allocate_work();
+  for (std::size_t i = 0; i < p_.size(); ++i) p_.p[i] = fp_.eos.pressure(p_.rho[i]);
+  cells_.sort(p_);
+}
+
+void Simulation::evaluate() {
+  const std::size_t n = p_.size();
+  const bool dynamic = fp_.walls_evolve;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (dynamic || p_.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) p_.p[i] = fp_.eos.pressure(p_.rho[i]);
+  if (wall_pass_) wall_pass_->apply(p_, cells_);
+  stats_ = interaction_->compute(p_, cells_);
+}
+
+// Monaghan's force and acoustic/viscous conditions (as DualSPHysics), times the scene's CFL.
+double Simulation::choose_dt() const {
+  if (scene_.dt_fixed) return *scene_.dt_fixed;
+  const double h = fp_.h;
+  const double dt_force = stats_.max_accel > 0 ? std::sqrt(h / stats_.max_accel) : 1e300;
+  const double dt_cv = h / (std::max(stats_.max_sound, fp_.eos.c0) + stats_.max_mu);
+  return scene_.cfl * std::min(dt_force, dt_cv);
+}
+
+void Simulation::step() {
+  cells_.sort(p_);
+  integrator_->save(p_);
+  evaluate();
+  dt_ = choose_dt();
+  integrator_->predict(p_, dt_);
+  evaluate();
+  integrator_->correct(p_, dt_);
+  time_ += dt_;
+  ++steps_;
+  check_health();
+}
+
+void Simulation::check_health() const {
+  const double lo = scene_.density_min_ratio * scene_.rho0, hi = scene_.density_max_ratio * scene_.rho0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const char* what = nullptr;
+    const bool finite = std::isfinite(p_.x[i]) && std::isfinite(p_.z[i]) && std::isfinite(p_.vx[i]) &&
+                        std::isfinite(p_.vz[i]) && std::isfinite(p_.rho[i]);
+    const bool fluid = p_.kind[i] == static_cast<std::uint8_t>(Kind::fluid);
+    if (!finite) what = "non-finite state (NaN or Inf)";
+    else if (fluid && (p_.rho[i] < lo || p_.rho[i] > hi)) what = "density outside the failure band";
+    else if (fluid && (p_.x[i] < scene_.domain_min[0] || p_.x[i] > scene_.domain_max[0] ||
+                       p_.z[i] < scene_.domain_min[1] || p_.z[i] > scene_.domain_max[1]))
+      what = "fluid particle left the domain";
+    if (!what) continue;
+    std::ostringstream m;
+    m << what << ": particle id " << p_.id[i] << " at (" << p_.x[i] << ", " << p_.z[i] << "), velocity ("
+      << p_.vx[i] << ", " << p_.vz[i] << "), density " << p_.rho[i] << " (band " << lo << " to " << hi
+      << "), at t = " << time_ << " s, step " << steps_ << ", dt = " << dt_ << " s";
+    throw NumericalFailure(m.str());
+  }
+}
+
+EnergyBudget Simulation::energy() const {
+  EnergyBudget e;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.kind[i] != static_cast<std::uint8_t>(Kind::fluid)) continue;
+    e.kinetic += 0.5 * p_.m[i] * (p_.vx[i] * p_.vx[i] + p_.vz[i] * p_.vz[i]);
+    e.potential -= p_.m[i] * (fp_.gx * p_.x[i] + fp_.gz * p_.z[i]);
+    e.fluid_mass += p_.m[i];
+  }
+  return e;
+}
+
+}  // namespace keel

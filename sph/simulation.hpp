@@ -1,0 +1,63 @@
+// One SPH run: particles, cell list and the passes a scene names, advanced step by step.
+// The step: sort by cell → rates at n → dt → predict → rates at n+½ → correct → failure check.
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/boundary/adami_wall.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/eos.hpp"
+#include "sph/integrators/integrator.hpp"
+#include "sph/interaction.hpp"
+#include "sph/particles.hpp"
+#include "sph/scene.hpp"
+
+namespace keel {
+
+// A numerical blow-up: NaN/Inf, density out of its band, fluid leaving the domain (exit 3).
+struct NumericalFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct EnergyBudget {
+  double kinetic = 0, potential = 0, fluid_mass = 0;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  void step();  // throws NumericalFailure
+  double time() const { return time_; }
+  double last_dt() const { return dt_; }
+  long steps() const { return steps_; }
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return p_; }
+  Particles& particles() { return p_; }
+  const CellList& cells() const { return cells_; }
+  const TaitEos& eos() const { return fp_.eos; }
+  double h() const { return fp_.h; }
+  double support() const { return support_; }
+  EnergyBudget energy() const;  // fluid only; potential relative to z = 0
+
+ private:
+  void evaluate();  // EOS, wall pressure, interaction → rates
+  double choose_dt() const;
+  void check_health() const;
+
+  Scene scene_;
+  FluidParams fp_;
+  double support_;
+  Particles p_;
+  CellList cells_;
+  std::unique_ptr<InteractionPass> interaction_;
+  std::unique_ptr<WallPressurePass> wall_pass_;
+  std::unique_ptr<Integrator> integrator_;
+  RateStats stats_;
+  double time_ = 0, dt_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace keel

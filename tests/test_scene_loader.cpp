@@ -1,0 +1,258 @@
+// Tests of scene/scene_loader: the dam-break case loads, --set overrides apply, and each class
+// of bad input throws a SceneError naming the file, the key and what was expected.
+#include "scene/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace keel {
+namespace {
+
+const std::string kDamBreak = std::string(KEEL_SOURCE_DIR) + "/cases/dam_break.toml";
+
+// The smallest valid scene: required keys only. Line 4 is `dx = 0.01`.
+const std::string kMinimal = R"([case]
+t_end = 1.0
+[particles]
+dx = 0.01
+[fluid]
+c0 = 20.0
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[[walls]]
+shape = "box"
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+[[fluid_regions]]
+shape = "rectangle"
+min = [0.0, 0.0]
+max = [0.5, 0.5]
+)";
+
+// kMinimal with the first `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = kMinimal;
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The message of the SceneError that loading `text` throws ("" and a failure if none).
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scene_text(text, "test.toml", overrides);
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no SceneError for overrides/text:\n" << text;
+  return "";
+}
+
+void expect_mentions(const std::string& message, std::initializer_list<std::string_view> parts) {
+  for (std::string_view part : parts)
+    EXPECT_NE(message.find(part), std::string::npos) << "\"" << part << "\" not in: " << message;
+}
+
+TEST(SceneLoader, LoadsDamBreakCase) {
+  const Scene scene = load_scene_file(kDamBreak);
+  EXPECT_EQ(scene.path, kDamBreak);
+  EXPECT_EQ(scene.title, "Martin & Moyce 1952 dam break, n^2 = 2, a = 57.15 mm");
+  EXPECT_DOUBLE_EQ(scene.t_end, 0.17);
+  EXPECT_DOUBLE_EQ(scene.dx, 0.00142875);
+  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.3);
+  EXPECT_EQ(scene.kernel, "wendland_c2");
+  EXPECT_DOUBLE_EQ(scene.rho0, 1000.0);
+  EXPECT_DOUBLE_EQ(scene.c0, 20.0);
+  EXPECT_DOUBLE_EQ(scene.gamma, 7.0);
+  EXPECT_EQ(scene.gravity, (Vec2{0.0, -9.81}));
+  EXPECT_EQ(scene.sigma, 2);
+  EXPECT_EQ(scene.boundary, "dynamic");
+  EXPECT_EQ(scene.viscosity, "artificial");
+  EXPECT_DOUBLE_EQ(scene.alpha, 0.02);
+  EXPECT_EQ(scene.density_diffusion, "molteni_colagrossi");
+  EXPECT_DOUBLE_EQ(scene.delta, 0.1);
+  EXPECT_EQ(scene.integrator, "symplectic");
+  EXPECT_DOUBLE_EQ(scene.cfl, 0.2);
+  EXPECT_FALSE(scene.dt_fixed);
+  EXPECT_EQ(scene.domain_min, (Vec2{-0.02, -0.02}));
+  EXPECT_EQ(scene.domain_max, (Vec2{0.42, 0.2}));
+  EXPECT_DOUBLE_EQ(scene.snapshot_interval, 0.01);
+  EXPECT_DOUBLE_EQ(scene.series_interval, 0.001);
+  ASSERT_EQ(scene.walls.size(), 1u);
+  EXPECT_EQ(scene.walls[0].shape, "box");
+  EXPECT_EQ(scene.walls[0].max, (Vec2{0.4, 0.18}));
+  EXPECT_TRUE(scene.walls[0].open_top);
+  ASSERT_EQ(scene.fluid.size(), 1u);
+  EXPECT_EQ(scene.fluid[0].max, (Vec2{0.05715, 0.1143}));
+  EXPECT_FALSE(scene.fluid[0].surface);
+  ASSERT_EQ(scene.probes.size(), 1u);
+  EXPECT_EQ(scene.probes[0].name, "front");
+  EXPECT_EQ(scene.probes[0].type, "front");
+}
+
+TEST(SceneLoader, SourceTextReloadsToTheSameScene) {
+  const Scene scene = load_scene_file(kDamBreak, {"particles.dx=0.01"});
+  const Scene again = load_scene_text(scene.source_text, "echo.toml");
+  EXPECT_DOUBLE_EQ(again.dx, 0.01);
+  EXPECT_EQ(again.title, scene.title);
+  EXPECT_EQ(again.walls.size(), scene.walls.size());
+}
+
+TEST(SceneLoader, OmittedOptionalKeysTakeDefaults) {
+  const Scene scene = load_scene_text(kMinimal, "test.toml");
+  EXPECT_EQ(scene.path, "test.toml");
+  EXPECT_EQ(scene.title, "");
+  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.3);
+  EXPECT_EQ(scene.kernel, "wendland_c2");
+  EXPECT_DOUBLE_EQ(scene.rho0, 1000.0);
+  EXPECT_DOUBLE_EQ(scene.gamma, 7.0);
+  EXPECT_EQ(scene.viscosity, "");
+  EXPECT_EQ(scene.density_diffusion, "");
+  EXPECT_DOUBLE_EQ(scene.density_min_ratio, 0.5);
+  EXPECT_DOUBLE_EQ(scene.density_max_ratio, 1.5);
+  EXPECT_TRUE(scene.probes.empty());
+}
+
+TEST(SceneLoader, IntegerAcceptedWhereNumberExpected) {
+  EXPECT_DOUBLE_EQ(load_scene_text(edited("dx = 0.01", "dx = 1"), "test.toml").dx, 1.0);
+}
+
+TEST(SceneLoader, OverrideChangesValue) {
+  EXPECT_DOUBLE_EQ(load_scene_file(kDamBreak, {"particles.dx=0.01"}).dx, 0.01);
+}
+
+TEST(SceneLoader, OverrideAddsOptionalKeyAndTable) {
+  const Scene scene = load_scene_text(
+      kMinimal, "test.toml", {"time.dt=1e-5", "physics.viscosity.model=\"artificial\""});
+  ASSERT_TRUE(scene.dt_fixed);
+  EXPECT_DOUBLE_EQ(*scene.dt_fixed, 1e-5);
+  EXPECT_EQ(scene.viscosity, "artificial");
+}
+
+TEST(SceneLoader, OverrideIndexesArrayOfTables) {
+  const Scene scene = load_scene_file(kDamBreak, {"walls.0.max=[1,1]", "domain.max=[2,2]"});
+  EXPECT_EQ(scene.walls[0].max, (Vec2{1.0, 1.0}));
+  EXPECT_EQ(scene.domain_max, (Vec2{2.0, 2.0}));
+}
+
+TEST(SceneLoader, OverrideOfUnknownKeyFails) {
+  expect_mentions(error_of(kMinimal, {"particles.dxx=0.01"}),
+                  {"test.toml", "particles.dxx", "from --set", "unknown key", "dx, h_over_dx, kernel"});
+}
+
+TEST(SceneLoader, MalformedOverrideFails) {
+  expect_mentions(error_of(kMinimal, {"particles.dx"}), {"test.toml", "particles.dx", "key=VALUE"});
+  expect_mentions(error_of(kMinimal, {"particles.kernel=gaussian"}),
+                  {"test.toml", "particles.kernel", "strings need quotes"});
+  expect_mentions(error_of(kMinimal, {"walls.3.radius=0.3"}), {"test.toml", "walls.3", "\"3\""});
+}
+
+TEST(SceneLoader, UnknownTopLevelKey) {
+  expect_mentions(error_of(kMinimal + "[partcles]\ndx = 0.01\n"),
+                  {"test.toml", "partcles", "unknown key", "top level", "particles"});
+}
+
+TEST(SceneLoader, UnknownNestedKey) {
+  expect_mentions(error_of(edited("dx = 0.01", "dxx = 0.01")),
+                  {"test.toml", "particles.dxx", "unknown key", "dx, h_over_dx, kernel"});
+}
+
+TEST(SceneLoader, KeyOfAnotherWallShapeIsUnknown) {
+  expect_mentions(error_of(edited("shape = \"box\"", "shape = \"box\"\nradius = 0.3")),
+                  {"test.toml", "walls[0].radius", "unknown key", "min, max, open_top"});
+}
+
+TEST(SceneLoader, MissingRequiredKey) {
+  expect_mentions(error_of(edited("c0 = 20.0\n", "")),
+                  {"test.toml", "fluid.c0", "missing", "positive number (m/s)"});
+  expect_mentions(error_of(kMinimal + "[physics.viscosity]\nalpha = 0.1\n"),
+                  {"test.toml", "physics.viscosity.model", "missing", "\"artificial\""});
+}
+
+TEST(SceneLoader, MissingFluidRegions) {
+  const std::string text = kMinimal.substr(0, kMinimal.find("[[fluid_regions]]"));
+  expect_mentions(error_of(text), {"test.toml", "fluid_regions", "missing", "at least 1"});
+}
+
+TEST(SceneLoader, StringWhereNumberExpected) {
+  expect_mentions(error_of(edited("dx = 0.01", "dx = \"0.01\"")),
+                  {"test.toml", "particles.dx", "positive number (m)", "not a string"});
+}
+
+TEST(SceneLoader, NumberWhereStringExpected) {
+  expect_mentions(error_of(kMinimal, {"particles.kernel=1"}),
+                  {"test.toml", "particles.kernel", "one of", "not an integer"});
+}
+
+TEST(SceneLoader, ValueErrorNamesFileKeyLineAndExpectation) {
+  EXPECT_EQ(error_of(edited("dx = 0.01", "dx = -0.01")),
+            "test.toml: particles.dx = -0.01 (line 4): expected a positive number (m)");
+}
+
+TEST(SceneLoader, NonPhysicalValues) {
+  struct Case {
+    std::string override, key, expected;
+  };
+  const std::vector<Case> cases = {
+      {"particles.dx=0", "particles.dx", "positive number"},
+      {"particles.dx=-0.01", "particles.dx", "positive number"},
+      {"particles.h_over_dx=0.9", "particles.h_over_dx", "in [1, 3]"},
+      {"particles.h_over_dx=3.1", "particles.h_over_dx", "in [1, 3]"},
+      {"fluid.c0=0", "fluid.c0", "positive number"},
+      {"fluid.rho0=0", "fluid.rho0", "positive number"},
+      {"fluid.gamma=1", "fluid.gamma", "> 1"},
+      {"time.cfl=0", "time.cfl", "in (0, 1]"},
+      {"time.cfl=1.01", "time.cfl", "in (0, 1]"},
+      {"time.dt=0", "time.dt", "positive number"},
+      {"case.t_end=0", "case.t_end", "positive number"},
+      {"case.t_end=nan", "case.t_end", "positive number"},
+      {"domain.max=[1.0, 0.0]", "domain.max", "greater than domain.min"},
+      {"failure.density_min=1.0", "failure.density_min", "in (0, 1)"},
+      {"failure.density_max=1.0", "failure.density_max", "> 1"},
+      {"physics.sigma=3", "physics.sigma", "1 or 2"},
+      {"walls.0.max=[0.0, 1.0]", "walls[0].max", "greater than walls[0].min"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.override);
+    expect_mentions(error_of(kMinimal, {c.override}), {"test.toml", c.key, c.expected});
+  }
+}
+
+TEST(SceneLoader, UnknownKernelListsKnownKernels) {
+  expect_mentions(error_of(kMinimal, {"particles.kernel=\"foo\""}),
+                  {"test.toml", "particles.kernel", "foo", "\"wendland_c2\"", "\"cubic_spline\"",
+                   "\"quintic_spline\"", "\"gaussian\""});
+}
+
+TEST(SceneLoader, FluidRegionOutsideDomain) {
+  expect_mentions(error_of(kMinimal, {"fluid_regions.0.max=[1.5, 0.5]"}),
+                  {"test.toml", "fluid_regions[0]", "inside the domain"});
+}
+
+TEST(SceneLoader, DuplicateProbeNames) {
+  const std::string probes = "[[probes]]\nname = \"p\"\ntype = \"height\"\nx = 0.5\n";
+  expect_mentions(error_of(kMinimal + probes + probes),
+                  {"test.toml", "probes[1].name", "unique", "probes[0]"});
+}
+
+TEST(SceneLoader, MissingFileIsReported) {
+  const std::string path = std::string(KEEL_SOURCE_DIR) + "/cases/no_such_scene.toml";
+  try {
+    load_scene_file(path);
+    FAIL() << "no SceneError";
+  } catch (const SceneError& error) {
+    expect_mentions(error.what(), {path, "cannot read scene file"});
+  }
+}
+
+TEST(SceneLoader, MalformedTomlReportsLine) {
+  expect_mentions(error_of(edited("dx = 0.01", "dx = = 0.01")), {"test.toml:4:", "malformed TOML"});
+}
+
+}  // namespace
+}  // namespace keel
