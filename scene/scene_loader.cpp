@@ -48,7 +48,10 @@ std::string join(Names names, bool quoted) {
   std::string out;
   for (std::string_view name : names) {
     if (!out.empty()) out += ", ";
-    out += quoted ? "\"" + std::string(name) + "\"" : std::string(name);
+    // appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "\"" + name + "\""
+    if (quoted) out += '"';
+    out += name;
+    if (quoted) out += '"';
   }
   return out;
 }

@@ -18,8 +18,10 @@ CellList::CellList(double xmin, double zmin, double xmax, double zmax, double ce
 }
 
 std::uint32_t CellList::locate(double x, double z) const {
-  const int cx = std::clamp(static_cast<int>(std::floor((x - x0_) * inv_cell_)), 1, nx_ - 2);
-  const int cz = std::clamp(static_cast<int>(std::floor((z - z0_) * inv_cell_)), 1, nz_ - 2);
+  // clamp in floating point first: a NaN or huge coordinate must not overflow the int cast
+  const double fx = std::clamp(std::floor((x - x0_) * inv_cell_), 1.0, nx_ - 2.0);
+  const double fz = std::clamp(std::floor((z - z0_) * inv_cell_), 1.0, nz_ - 2.0);
+  const int cx = std::isnan(fx) ? 1 : static_cast<int>(fx), cz = std::isnan(fz) ? 1 : static_cast<int>(fz);
   return static_cast<std::uint32_t>(cz * nx_ + cx);
 }
 

@@ -54,7 +54,7 @@ struct Scene {
 
   // [particles]
   double dx = 0;
-  double h_over_dx = 1.3;
+  double h_over_dx = 1.5;
   std::string kernel = "wendland_c2";
 
   // [fluid]

@@ -64,7 +64,7 @@ TEST(SceneLoader, LoadsDamBreakCase) {
   EXPECT_EQ(scene.title, "Martin & Moyce 1952 dam break, n^2 = 2, a = 57.15 mm");
   EXPECT_DOUBLE_EQ(scene.t_end, 0.17);
   EXPECT_DOUBLE_EQ(scene.dx, 0.00142875);
-  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.3);
+  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.5);
   EXPECT_EQ(scene.kernel, "wendland_c2");
   EXPECT_DOUBLE_EQ(scene.rho0, 1000.0);
   EXPECT_DOUBLE_EQ(scene.c0, 20.0);
@@ -107,7 +107,7 @@ TEST(SceneLoader, OmittedOptionalKeysTakeDefaults) {
   const Scene scene = load_scene_text(kMinimal, "test.toml");
   EXPECT_EQ(scene.path, "test.toml");
   EXPECT_EQ(scene.title, "");
-  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.3);
+  EXPECT_DOUBLE_EQ(scene.h_over_dx, 1.5);
   EXPECT_EQ(scene.kernel, "wendland_c2");
   EXPECT_DOUBLE_EQ(scene.rho0, 1000.0);
   EXPECT_DOUBLE_EQ(scene.gamma, 7.0);
