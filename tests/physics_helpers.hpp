@@ -1,0 +1,51 @@
+// Shared helpers for the physics tests: load a case with overrides, step it, read references.
+#pragma once
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene/scene_loader.hpp"
+#include "sph/probes.hpp"
+#include "sph/simulation.hpp"
+
+namespace keel::test {
+
+inline Scene load_case(const std::string& name, const std::vector<std::string>& sets = {}) {
+  return load_scene_file(std::string(KEEL_SOURCE_DIR) + "/cases/" + name, sets);
+}
+
+// Runs to t_end, calling `each(sim)` after every step.
+template <class F>
+void run_to(Simulation& sim, double t_end, F&& each) {
+  while (sim.time() < t_end) {
+    sim.step();
+    each(sim);
+  }
+}
+
+// Two numeric columns of a validation/reference CSV (comment lines start with '#').
+inline std::vector<std::array<double, 2>> reference(const std::string& file) {
+  std::ifstream in(std::string(KEEL_SOURCE_DIR) + "/validation/reference/" + file);
+  std::vector<std::array<double, 2>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
+    std::istringstream s(line);
+    std::array<double, 2> r{};
+    char comma;
+    s >> r[0] >> comma >> r[1];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Linear interpolation of y(x) on increasing x.
+inline double interp(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (x[k] >= at) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
+  return y.back();
+}
+
+}  // namespace keel::test

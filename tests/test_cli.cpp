@@ -1,0 +1,136 @@
+// The keel executable end to end: one test per bad-input class (clear message, exit status 2),
+// a numerical blow-up (exit 3 with a readable output folder), and a completed default run.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("keel_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result keel(const std::string& args, const fs::path& dir) {
+  const std::string cmd = std::string(KEEL_BINARY) + " " + args + " > " + (dir / "stdout").string() + " 2> " +
+                          (dir / "stderr").string();
+  const int raw = std::system(cmd.c_str());
+  return {WEXITSTATUS(raw), slurp(dir / "stderr")};
+}
+
+// The dam-break case with `from` replaced by `to`, written into the test's folder.
+fs::path variant(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(fs::path(KEEL_SOURCE_DIR) / "cases/dam_break.toml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path f = dir / "scene.toml";
+  std::ofstream(f) << text;
+  return f;
+}
+
+void expect_bad_input(const std::string& name, const std::string& from, const std::string& to,
+                      std::initializer_list<const char*> words) {
+  const fs::path dir = scratch(name);
+  const fs::path scene = variant(dir, from, to);
+  const Result r = keel("check " + scene.string(), dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+  for (const char* w : words) EXPECT_NE(r.err.find(w), std::string::npos) << "missing '" << w << "' in: " << r.err;
+}
+
+TEST(Cli, UnknownKey) { expect_bad_input("unknown", "h_over_dx = 1.5", "h_over_dxx = 1.5", {"particles.h_over_dxx", "unknown key"}); }
+TEST(Cli, MissingKey) { expect_bad_input("missing", "c0 = 20.0", "", {"fluid.c0", "missing"}); }
+TEST(Cli, WrongType) { expect_bad_input("type", "dx = 0.00142875", "dx = \"fine\"", {"particles.dx", "number"}); }
+TEST(Cli, NegativeSpacing) { expect_bad_input("dx", "dx = 0.00142875", "dx = -0.001", {"particles.dx", "positive"}); }
+TEST(Cli, SmoothingLengthOutOfRange) { expect_bad_input("h", "h_over_dx = 1.5", "h_over_dx = 4", {"particles.h_over_dx", "[1, 3]"}); }
+TEST(Cli, NonPositiveSoundSpeed) { expect_bad_input("c0", "c0 = 20.0", "c0 = 0", {"fluid.c0", "positive"}); }
+TEST(Cli, FluidOverlappingWall) {
+  expect_bad_input("overlap", "min = [0.0, 0.0]\nmax = [0.05715", "min = [-0.01, 0.0]\nmax = [0.05715",
+                   {"fluid_regions[0]", "overlaps a wall"});
+}
+TEST(Cli, FluidOutsideDomain) { expect_bad_input("outside", "max = [0.42, 0.2]", "max = [0.42, 0.1]", {"fluid_regions[0]", "domain"}); }
+TEST(Cli, UnknownKernel) { expect_bad_input("kernel", "\"wendland_c2\"", "\"wendland\"", {"particles.kernel", "cubic_spline"}); }
+TEST(Cli, MalformedToml) { expect_bad_input("toml", "[particles]", "[particles", {"scene.toml:10:", "malformed TOML"}); }
+
+TEST(Cli, MissingSceneFile) {
+  const fs::path dir = scratch("nofile");
+  const Result r = keel("run " + (dir / "nope.toml").string() + " --out " + (dir / "o").string(), dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nope.toml"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UnwritableOutputFolder) {
+  const fs::path dir = scratch("unwritable");
+  std::ofstream(dir / "a_file") << "x";
+  const Result r = keel("run --out " + (dir / "a_file" / "out").string() + " --set case.t_end=0.001", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UnknownOverrideKey) {
+  const fs::path dir = scratch("override");
+  const Result r = keel("check " + std::string(KEEL_SOURCE_DIR) + "/cases/dam_break.toml --set particles.size=1", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("particles.size"), std::string::npos) << r.err;
+}
+
+bool hdf5_readable(const fs::path& f) {
+  const hid_t file = H5Fopen(f.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) return false;
+  const hid_t set = H5Dopen2(file, "x", H5P_DEFAULT);
+  const bool ok = set >= 0;
+  if (ok) H5Dclose(set);
+  H5Fclose(file);
+  return ok;
+}
+
+TEST(Cli, BlowUpEndsWithStatus3AndReadableOutput) {
+  const fs::path dir = scratch("blowup"), out = dir / "out";
+  const Result r = keel("run --out " + out.string() + " --set particles.dx=0.0057 --set time.dt=0.002", dir);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;
+  const std::string run = slurp(out / "run.json");
+  EXPECT_NE(run.find("\"status\": \"numerical_failure\""), std::string::npos) << run;
+  EXPECT_GE(std::count(std::istreambuf_iterator<char>(std::ifstream(out / "series.csv").rdbuf()), {}, '\n'), 2);
+  EXPECT_TRUE(hdf5_readable(out / "snapshots/snap_00000.h5"));
+  EXPECT_NE(slurp(out / "snapshots.xdmf").find("snap_00001.h5"), std::string::npos);
+}
+
+TEST(Cli, DefaultRunCompletes) {
+  const fs::path dir = scratch("default"), out = dir / "out";
+  const Result r = keel("run --out " + out.string() + " --set case.t_end=0.002 --threads 1", dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string run = slurp(out / "run.json");
+  EXPECT_NE(run.find("\"status\": \"completed\""), std::string::npos) << run;
+  EXPECT_NE(run.find("density_diffusion:molteni_colagrossi"), std::string::npos) << run;
+  EXPECT_NE(slurp(out / "log.txt").find("[particles]"), std::string::npos);
+}
+
+TEST(Cli, Version) {
+  const fs::path dir = scratch("version");
+  EXPECT_EQ(keel("--version", dir).status, 0);
+  EXPECT_NE(slurp(dir / "stdout").find("keel 0."), std::string::npos);
+}
+
+}  // namespace
