@@ -4,6 +4,8 @@
 // an unknown key rather than silently replaced by a default.
 #include "scene/scene_loader.hpp"
 
+#include "sph/effects/registry.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -44,7 +46,8 @@ constexpr Range kSigma{"the integer 1 or 2", [](double v) { return v == 1 || v =
 // Source path given to override values, so messages can tell them from file lines.
 constexpr std::string_view kOverrideSource = "--set";
 
-std::string join(Names names, bool quoted) {
+template <class Range>
+std::string join(const Range& names, bool quoted) {
   std::string out;
   for (std::string_view name : names) {
     if (!out.empty()) out += ", ";
@@ -161,11 +164,23 @@ class Section {
 
   std::string choice(std::string_view key, Names options,
                      std::optional<std::string> fallback = std::nullopt) const {
+    return choose(key, options, std::move(fallback));
+  }
+
+  template <class Range>
+  std::string choose(std::string_view key, const Range& options,
+                     std::optional<std::string> fallback = std::nullopt) const {
     const std::string expected = "one of " + join(options, true);
     std::string value = string_value(key, fallback, expected);
-    if (std::find(options.begin(), options.end(), value) == options.end())
+    if (std::find(std::begin(options), std::end(options), value) == std::end(options))
       fail(key, "expected " + expected);
     return value;
+  }
+
+  // a name registered for `slot` in sph/effects/registry.cpp
+  std::string effect(std::string_view key, const std::string& slot,
+                     std::optional<std::string> fallback = std::nullopt) const {
+    return choose(key, known_names(slot), std::move(fallback));
   }
 
   bool flag(std::string_view key, bool fallback) const {
@@ -303,7 +318,7 @@ void read_particles(const Section& s, Scene& scene) {
   scene.dx = s.number("dx", kPositive, "m");
   scene.h_over_dx = s.number("h_over_dx", kHOverDx, "", scene.h_over_dx);
   scene.kernel =
-      s.choice("kernel", {"wendland_c2", "cubic_spline", "quintic_spline", "gaussian"}, scene.kernel);
+      s.effect("kernel", "kernel", scene.kernel);
 }
 
 void read_fluid(const Section& s, Scene& scene) {
@@ -317,14 +332,14 @@ void read_fluid(const Section& s, Scene& scene) {
 
 void read_viscosity(const Section& s, Scene& scene) {
   s.allow({"model", "alpha", "beta"});
-  scene.viscosity = s.choice("model", {"artificial"});
+  scene.viscosity = s.effect("model", "viscosity");
   scene.alpha = s.number("alpha", kNonNegative, "", scene.alpha);
   scene.beta = s.number("beta", kNonNegative, "", scene.beta);
 }
 
 void read_density_diffusion(const Section& s, Scene& scene) {
   s.allow({"model", "delta"});
-  scene.density_diffusion = s.choice("model", {"molteni_colagrossi", "fourtakas"});
+  scene.density_diffusion = s.effect("model", "density_diffusion");
   scene.delta = s.number("delta", kNonNegative, "", scene.delta);
 }
 
@@ -332,7 +347,7 @@ void read_physics(const Section& s, Scene& scene) {
   s.allow({"gravity", "sigma", "boundary", "viscosity", "density_diffusion"});
   scene.gravity = s.pair("gravity", "m/s^2", scene.gravity);
   scene.sigma = s.integer("sigma", kSigma, scene.sigma);
-  scene.boundary = s.choice("boundary", {"dynamic", "adami"}, scene.boundary);
+  scene.boundary = s.effect("boundary", "boundary", scene.boundary);
   if (const auto viscosity = s.optional_section("viscosity")) read_viscosity(*viscosity, scene);
   if (const auto diffusion = s.optional_section("density_diffusion"))
     read_density_diffusion(*diffusion, scene);
@@ -340,7 +355,7 @@ void read_physics(const Section& s, Scene& scene) {
 
 void read_time(const Section& s, Scene& scene) {
   s.allow({"integrator", "cfl", "dt"});
-  scene.integrator = s.choice("integrator", {"symplectic", "predictor_corrector"}, scene.integrator);
+  scene.integrator = s.effect("integrator", "integrator", scene.integrator);
   scene.cfl = s.number("cfl", kCfl, "", scene.cfl);
   scene.dt_fixed = s.optional_number("dt", kPositive, "s");
 }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <variant>
 
-#include "sph/kernels/kernels.hpp"
+#include "sph/effects/registry.hpp"
 
 namespace keel {
 namespace {
@@ -111,19 +111,12 @@ class Probes final : public ProbeSampler {
   Kernel kernel_;
 };
 
-template <class Kernel>
-std::unique_ptr<ProbeSampler> make(const Scene& s, double h) {
-  return std::make_unique<Probes<Kernel>>(s, Kernel(h));
-}
-
 }  // namespace
 
 std::unique_ptr<ProbeSampler> build_probes(const Scene& s) {
-  const double h = s.h_over_dx * s.dx;
-  if (s.kernel == "cubic_spline") return make<CubicSpline>(s, h);
-  if (s.kernel == "quintic_spline") return make<QuinticSpline>(s, h);
-  if (s.kernel == "gaussian") return make<Gaussian>(s, h);
-  return make<WendlandC2>(s, h);
+  return std::visit(
+      [&](auto k) -> std::unique_ptr<ProbeSampler> { return std::make_unique<Probes<decltype(k)>>(s, k); },
+      make_kernel(s));
 }
 
 }  // namespace keel

@@ -9,12 +9,11 @@
 #include "sph/effects/artificial_viscosity.hpp"
 #include "sph/effects/density_diffusion_fourtakas.hpp"
 #include "sph/effects/density_diffusion_molteni.hpp"
-#include "sph/kernels/kernels.hpp"
+#include "sph/kernels/any_kernel.hpp"
 
 namespace keel {
 namespace {
 
-using AnyKernel = std::variant<WendlandC2, CubicSpline, QuinticSpline, Gaussian>;
 using AnyViscosity = std::variant<NoViscosity, ArtificialViscosity>;
 using AnyDiffusion = std::variant<NoDensityDiffusion, MolteniColagrossi, FourtakasDiffusion>;
 
@@ -83,10 +82,14 @@ std::vector<std::string> known_names(const std::string& slot) {
   return names;
 }
 
-double kernel_support(const Scene& s) {
+AnyKernel make_kernel(const Scene& s) {
   FluidParams f{};
   f.h = s.h_over_dx * s.dx;
-  return std::visit([](const auto& k) { return k.support(); }, pick(kernels, "kernel", s.kernel, s, f));
+  return pick(kernels, "kernel", s.kernel, s, f);
+}
+
+double kernel_support(const Scene& s) {
+  return std::visit([](const auto& k) { return k.support(); }, make_kernel(s));
 }
 
 std::unique_ptr<InteractionPass> build_interaction(const Scene& s, const FluidParams& fp) {

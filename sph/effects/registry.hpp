@@ -9,6 +9,7 @@
 
 #include "sph/boundary/adami_wall.hpp"
 #include "sph/interaction.hpp"
+#include "sph/kernels/any_kernel.hpp"
 #include "sph/scene.hpp"
 
 namespace keel {
@@ -22,6 +23,8 @@ struct EffectInfo {
 const std::vector<EffectInfo>& registered_effects();
 std::vector<std::string> known_names(const std::string& slot);
 
+// The scene's kernel (throws SceneError for an unknown name).
+AnyKernel make_kernel(const Scene& s);
 // Kernel support radius for the scene's kernel and h.
 double kernel_support(const Scene& s);
 
