@@ -1,0 +1,120 @@
+// Particle generation: wall layers of boxes, polylines and arcs sit at (k + ½) dx behind the
+// surface, spaced ~dx; fluid lattices fill rectangles and polygons with the right volume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sph/geometry.hpp"
+
+namespace keel {
+namespace {
+
+constexpr double kDx = 0.01;
+
+Scene base_scene() {
+  Scene s;
+  s.path = "test";
+  s.dx = kDx;
+  s.c0 = 20;
+  s.domain_min = {-2, -2};
+  s.domain_max = {2, 2};
+  return s;
+}
+
+Particles build(const Scene& s, int layers) {
+  Particles p;
+  build_particles(s, TaitEos{1000, 20, 7, 0}, layers * kDx, p);
+  return p;
+}
+
+TEST(Geometry, ArcLayersAtHalfSpacingOffsetsOutsideTheCircle) {
+  Scene s = base_scene();
+  WallShape arc;
+  arc.shape = "arc";
+  arc.center = {0.1, 0.2};
+  arc.radius = 0.3;
+  arc.side = "outside";
+  s.walls.push_back(arc);
+  const Particles p = build(s, 3);
+  std::size_t expected = 0;
+  for (int k = 0; k < 3; ++k) expected += std::lround(2 * std::numbers::pi * (0.3 + (k + 0.5) * kDx) / kDx);
+  EXPECT_EQ(p.size(), expected);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = std::hypot(p.x[i] - 0.1, p.z[i] - 0.2), layer = (r - 0.3) / kDx - 0.5;
+    EXPECT_NEAR(layer, std::round(layer), 1e-9);
+    EXPECT_GE(layer, -1e-9);
+  }
+}
+
+TEST(Geometry, PolylineLayersOnTheChosenSide) {
+  for (const std::string side : {"left", "right"}) {
+    Scene s = base_scene();
+    WallShape line;
+    line.shape = "polyline";
+    line.points = {{0, 0}, {1, 0}};
+    line.side = side;
+    s.walls.push_back(line);
+    const Particles p = build(s, 2);
+    EXPECT_EQ(p.size(), 200u);
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_GT(side == "left" ? p.z[i] : -p.z[i], 0.0);
+  }
+}
+
+TEST(Geometry, FluidInBoxIsOneSpacingFromTheWalls) {
+  Scene s = base_scene();
+  WallShape box;
+  box.shape = "box";
+  box.min = {0, 0};
+  box.max = {0.5, 0.4};
+  s.walls.push_back(box);
+  FluidRegion water;
+  water.shape = "rectangle";
+  water.min = {0, 0};
+  water.max = {0.5, 0.2};
+  s.fluid.push_back(water);
+  const Particles p = build(s, 3);
+  EXPECT_EQ(p.count(Kind::fluid), 50u * 20u);
+  double closest = 1e9;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (p.kind[i] == 0 && p.kind[j] == 1) closest = std::min(closest, std::hypot(p.x[i] - p.x[j], p.z[i] - p.z[j]));
+  EXPECT_NEAR(closest, kDx, 1e-12);
+  // the water is hydrostatic: the deepest row is denser than the top row
+  double rho_top = 0, rho_bottom = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != 0) continue;
+    if (std::abs(p.z[i] - 0.195) < 1e-9) rho_top = p.rho[i];
+    if (std::abs(p.z[i] - 0.005) < 1e-9) rho_bottom = p.rho[i];
+  }
+  EXPECT_GT(rho_bottom, rho_top);
+}
+
+TEST(Geometry, PolygonFluidHasItsArea) {
+  Scene s = base_scene();
+  FluidRegion tri;
+  tri.shape = "polygon";
+  tri.points = {{0, 0}, {1, 0}, {0, 1}};
+  s.fluid.push_back(tri);
+  const Particles p = build(s, 3);
+  EXPECT_NEAR(p.count(Kind::fluid) * kDx * kDx, 0.5, 0.01);
+}
+
+TEST(Geometry, FluidOutsideTheDomainIsRejected) {
+  Scene s = base_scene();
+  FluidRegion r;
+  r.shape = "rectangle";
+  r.min = {1.5, 0};
+  r.max = {2.5, 0.1};
+  s.fluid.push_back(r);
+  EXPECT_THROW(build(s, 3), SceneError);
+}
+
+TEST(Geometry, WallLayersCoverTheSupport) {
+  EXPECT_EQ(wall_layers(2.0 * 1.5 * kDx, kDx), 3);
+  EXPECT_EQ(wall_layers(3.0 * 1.5 * kDx, kDx), 5);
+  EXPECT_EQ(wall_layers(2.0 * kDx, kDx), 2);
+}
+
+}  // namespace
+}  // namespace keel
