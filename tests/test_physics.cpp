@@ -69,7 +69,8 @@ TEST(DamBreak, DISABLED_FrontWithin10PercentOfMartinMoyceTable2) {
   EXPECT_LT(max_abs(err), 0.10);
 }
 
-// P1 on the right wall (z = 0.16 m): first time p/(rho g H) reaches 0.1, against t sqrt(g/H).
+// P1 on the right wall (z = 0.16 m, Shepard as in the case file): first time p/(rho g H)
+// reaches 0.1, against t sqrt(g/H).
 TEST(DamBreakWall, P1RiseTimeWithin10PercentOfExperiment) {
   const double H = 0.6, g = 9.81, tscale = std::sqrt(g / H);
   const Scene s = load_case("dam_break_wall.toml", {"particles.dx=0.02", "case.t_end=0.8"});
@@ -77,7 +78,7 @@ TEST(DamBreakWall, P1RiseTimeWithin10PercentOfExperiment) {
   const auto probes = build_probes(s);
   double t_rise = -1;
   run_to(sim, s.t_end, [&](const Simulation& m) {
-    const double p1 = probes->pressure_at(m.particles(), m.cells(), 3.22, 0.16, true);
+    const double p1 = probes->pressure_at(m.particles(), m.cells(), 3.22, 0.16, false);
     if (t_rise < 0 && p1 / (s.rho0 * g * H) >= 0.1) t_rise = m.time() * tscale;
   });
   double t_exp = -1;
