@@ -44,56 +44,67 @@ class FusedInteraction final : public InteractionPass {
   RateStats compute(Particles& p, const CellList& cells) override {
     prepare(p);
     const std::size_t n = p.size();
-    const double r2max = kernel_.support() * kernel_.support();
-    const double h = fp_.h, eta2 = 0.01 * h * h;
     double max_a2 = 0, max_mu = 0, max_c = 0;
 #pragma omp parallel for schedule(static, 256) reduction(max : max_a2, max_mu, max_c)
     for (std::size_t i = 0; i < n; ++i) {
-      const bool fluid = p.kind[i] == static_cast<std::uint8_t>(Kind::fluid);
-      if (!fluid && !fp_.walls_evolve) {
-        p.ax[i] = p.az[i] = p.drho[i] = 0;
-        continue;
-      }
-      const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i];
-      const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], inv_wi = 1.0 / wi, ci = c_[i];
-      double ax = 0, az = 0, drho = 0, mu_i = 0;
-      const std::uint32_t c = cells.cell_of(i);
-      for (int dz = -1; dz <= 1; ++dz) {
-        const std::uint32_t jb = cells.row_begin(c, dz), je = cells.row_end(c, dz);
-        for (std::uint32_t j = jb; j < je; ++j) {
-          const double rx = xi - p.x[j], rz = zi - p.z[j];
-          const double r2 = rx * rx + rz * rz;
-          if (r2 >= r2max || r2 < 1e-24) continue;
-          const double f = kernel_.f(std::sqrt(r2));
-          const double vrx = vxi - p.vx[j], vrz = vzi - p.vz[j];
-          const double vr = vrx * rx + vrz * rz;
-          const double mj = p.m[j];
-          const double fluid_j = p.kind[j] == static_cast<std::uint8_t>(Kind::fluid) ? 1.0 : 0.0;
-          drho += mj * w_[j] * inv_wi * vr * f;
-          mu_i = std::max(mu_i, std::abs(h * vr / (r2 + eta2)));
-          if (!fluid) continue;  // dynamic wall particle: continuity only
-          drho += fluid_j * diff_.rate(rhoi, p.rho[j], f, mj / p.rho[j], fp_.gx * rx + fp_.gz * rz);
-          const double coef = mj * (ui * w_[j] + wi * u_[j] +
-                                    visc_.pi(vr, r2, rhoi, p.rho[j], ci, c_[j])) * f;
-          ax -= coef * rx;
-          az -= coef * rz;
-        }
-      }
-      p.drho[i] = drho;
-      max_mu = std::max(max_mu, mu_i);
-      if (fluid) {
-        p.ax[i] = ax + fp_.gx;
-        p.az[i] = az + fp_.gz;
+      p.ax[i] = p.az[i] = p.drho[i] = 0;
+      if (p.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) {
+        max_mu = std::max(max_mu, fluid_rates(p, cells, i));
         max_a2 = std::max(max_a2, p.ax[i] * p.ax[i] + p.az[i] * p.az[i]);
-        max_c = std::max(max_c, ci);
-      } else {
-        p.ax[i] = p.az[i] = 0;
+        max_c = std::max(max_c, c_[i]);
+      } else if (fp_.walls_evolve) {
+        max_mu = std::max(max_mu, wall_continuity(p, cells, i));
       }
     }
     return {std::sqrt(max_a2), max_mu, max_c};
   }
 
  private:
+  // Continuity, momentum, viscosity and diffusion of fluid particle i; returns its max μ.
+  double fluid_rates(Particles& p, const CellList& cells, std::size_t i) const {
+    const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
+    const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i];
+    const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], inv_wi = 1.0 / wi, ci = c_[i];
+    double ax = 0, az = 0, drho = 0, mu = 0;
+    const std::uint32_t c = cells.cell_of(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (std::uint32_t j = cells.row_begin(c, dz), je = cells.row_end(c, dz); j < je; ++j) {
+        const double rx = xi - p.x[j], rz = zi - p.z[j], r2 = rx * rx + rz * rz;
+        if (r2 >= r2max || r2 < 1e-24) continue;
+        const double f = kernel_.f(std::sqrt(r2));
+        const double vr = (vxi - p.vx[j]) * rx + (vzi - p.vz[j]) * rz;
+        const double mj = p.m[j], rhoj = p.rho[j];
+        const double fluid_j = p.kind[j] == static_cast<std::uint8_t>(Kind::fluid) ? 1.0 : 0.0;
+        drho += mj * w_[j] * inv_wi * vr * f + fluid_j * diff_.rate(rhoi, rhoj, f, mj / rhoj, fp_.gx * rx + fp_.gz * rz);
+        mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
+        const double coef = mj * (ui * w_[j] + wi * u_[j] + visc_.pi(vr, r2, rhoi, rhoj, ci, c_[j])) * f;
+        ax -= coef * rx;
+        az -= coef * rz;
+      }
+    p.drho[i] = drho;
+    p.ax[i] = ax + fp_.gx;
+    p.az[i] = az + fp_.gz;
+    return mu;
+  }
+
+  // Dynamic boundary particle i: continuity only (Crespo et al. 2007); returns its max μ.
+  double wall_continuity(Particles& p, const CellList& cells, std::size_t i) const {
+    const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
+    const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i], inv_wi = 1.0 / w_[i];
+    double drho = 0, mu = 0;
+    const std::uint32_t c = cells.cell_of(i);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (std::uint32_t j = cells.row_begin(c, dz), je = cells.row_end(c, dz); j < je; ++j) {
+        const double rx = xi - p.x[j], rz = zi - p.z[j], r2 = rx * rx + rz * rz;
+        if (r2 >= r2max || r2 < 1e-24) continue;
+        const double vr = (vxi - p.vx[j]) * rx + (vzi - p.vz[j]) * rz;
+        drho += p.m[j] * w_[j] * inv_wi * vr * kernel_.f(std::sqrt(r2));
+        mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
+      }
+    p.drho[i] = drho;
+    return mu;
+  }
+
   // Per-particle factors of the σ formulation: the pressure term of Eq. 12 is
   // u_a w_b + w_a u_b with u = p/ρ^σ, w = ρ^(σ−2); continuity weighs m_b by w_b / w_a.
   void prepare(const Particles& p) {
