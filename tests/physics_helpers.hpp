@@ -1,5 +1,7 @@
 // Shared helpers for the physics tests: load a case with overrides, step it, read references.
 #pragma once
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>

@@ -22,6 +22,14 @@ Scene base_scene() {
   return s;
 }
 
+FluidRegion rectangle(Vec2 lo, Vec2 hi) {
+  FluidRegion r;
+  r.shape = "rectangle";
+  r.min = lo;
+  r.max = hi;
+  return r;
+}
+
 Particles build(const Scene& s, int layers) {
   Particles p;
   build_particles(s, TaitEos{1000, 20, 7, 0}, layers * kDx, p);
@@ -68,11 +76,7 @@ TEST(Geometry, FluidInBoxIsOneSpacingFromTheWalls) {
   box.min = {0, 0};
   box.max = {0.5, 0.4};
   s.walls.push_back(box);
-  FluidRegion water;
-  water.shape = "rectangle";
-  water.min = {0, 0};
-  water.max = {0.5, 0.2};
-  s.fluid.push_back(water);
+  s.fluid.push_back(rectangle({0, 0}, {0.5, 0.2}));
   const Particles p = build(s, 3);
   EXPECT_EQ(p.count(Kind::fluid), 50u * 20u);
   double closest = 1e9;
@@ -102,11 +106,7 @@ TEST(Geometry, PolygonFluidHasItsArea) {
 
 TEST(Geometry, FluidOutsideTheDomainIsRejected) {
   Scene s = base_scene();
-  FluidRegion r;
-  r.shape = "rectangle";
-  r.min = {1.5, 0};
-  r.max = {2.5, 0.1};
-  s.fluid.push_back(r);
+  s.fluid.push_back(rectangle({1.5, 0}, {2.5, 0.1}));
   EXPECT_THROW(build(s, 3), SceneError);
 }
 
