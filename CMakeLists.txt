@@ -12,7 +12,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(KEEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KEEL_WERROR "Treat warnings as errors" OFF)
 
-add_compile_options(-Wall -Wextra -fno-math-errno)
+add_compile_options(-Wall -Wextra -fno-math-errno -fno-trapping-math)
 if(KEEL_WERROR)
   add_compile_options(-Werror)
 endif()

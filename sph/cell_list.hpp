@@ -29,6 +29,8 @@ class CellList {
   // [begin, end) of the particles in cells (cx-1..cx+1, cz+dz) for the cell c of a particle
   std::uint32_t row_begin(std::uint32_t c, int dz) const { return start_[c + dz * nx_ - 1]; }
   std::uint32_t row_end(std::uint32_t c, int dz) const { return start_[c + dz * nx_ + 2]; }
+  // first particle of cell c (cells are numbered row by row, cz * nx + cx)
+  std::uint32_t cell_begin(std::uint32_t c) const { return start_[c]; }
 
   // All pairs (i, j), i != j, closer than `radius`, by brute force over the cell rows.
   // For tests and diagnostics; the solver uses row_begin/row_end directly.

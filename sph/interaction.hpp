@@ -1,7 +1,14 @@
 // The fused fluid interaction pass: continuity (seed Eq. 11), momentum (Eq. 12) with the σ
-// formulation, the viscosity and the density diffusion a scene names, in one gather loop over
-// the cell rows. Compiled once per (kernel, viscosity, diffusion): an effect the scene does not
-// name is an empty type here and costs nothing in the loop.
+// formulation, the viscosity and the density diffusion a scene names, in one loop over the
+// pairs. Compiled once per (kernel, viscosity, diffusion): an effect the scene does not name is
+// an empty type here and costs nothing in the loop.
+//
+// Each pair is visited once (Newton's third law), over a half stencil of the cell list: the rest
+// of the particle's own cell and the cell on its right, then the three cells of the row above —
+// two contiguous index ranges of plain arrays. Rows of cells are processed in parallel, even rows
+// then odd rows: a row writes only itself and the row above, so no two threads touch the same
+// particle, and the sums do not depend on the thread count. (A branch-free, vectorised variant
+// of the loop was measured slower: two thirds of the candidates lie outside the support.)
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -45,99 +52,123 @@ class FusedInteraction final : public InteractionPass {
 
   RateStats compute(Particles& p, const CellList& cells) override {
     prepare(p);
+    double max_mu = 0;
+    for (int phase = 0; phase < 2; ++phase) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_mu)
+      for (int row = 1 + phase; row < cells.nz() - 1; row += 2) max_mu = std::max(max_mu, row_pairs(cells, row));
+    }
+    return finish(p, cells, max_mu);
+  }
+
+ private:
+  // All pairs of the particles of one row of cells with their half stencil; returns the max μ.
+  double row_pairs(const CellList& cells, int row) {
+    const auto nx = static_cast<std::uint32_t>(cells.nx());
+    const std::uint32_t first = cells.cell_begin(row * nx), last = cells.cell_begin((row + 1) * nx);
+    double mu = 0;
+    for (std::uint32_t i = first; i < last; ++i) {
+      const std::uint32_t c = cells.cell_of(i);
+      mu = std::max(mu, pairs(i, i + 1, cells.cell_begin(c + 2)));
+      mu = std::max(mu, pairs(i, cells.cell_begin(c + nx - 1), cells.cell_begin(c + nx + 2)));
+    }
+    return mu;
+  }
+
+  // Pair terms of particle i with each j in [jb, je), added to both (j > i, so no j is i).
+  // Solid–solid pairs carry no term; density diffusion acts between fluid particles only.
+  double pairs(std::uint32_t i, std::uint32_t jb, std::uint32_t je) {
+    const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
+    const double *x = x_, *z = z_, *vx = vx_, *vz = vz_, *rho = rho_, *m = m_;
+    const double *u = u_.data(), *w = w_.data(), *iw = iw_.data(), *c = c_.data(), *vol = vol_.data();
+    const double* fluid = fluid_.data();
+    double* __restrict ax = ax_.data();
+    double* __restrict az = az_.data();
+    double* __restrict dr = drho_.data();
+    const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], rhoi = rho[i], mi = m[i];
+    const double ui = u[i], wi = w[i], iwi = iw[i], ci = c[i], voli = vol[i], fi = fluid[i];
+    const double gx = fp_.gx, gz = fp_.gz;
+    double sax = 0, saz = 0, sdr = 0, mu = 0;
+    for (std::size_t j = jb; j < je; ++j) {
+      const double rx = xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
+      if (r2 >= r2max || r2 < 1e-24 || fi + fluid[j] == 0) continue;
+      const double f = kernel_.f(std::sqrt(r2));
+      const double vr = (vxi - vx[j]) * rx + (vzi - vz[j]) * rz;
+      const double pair = (ui * w[j] + wi * u[j] + visc_.pi(vr, r2, rhoi, rho[j], ci, c[j])) * f;
+      sax -= m[j] * pair * rx;
+      saz -= m[j] * pair * rz;
+      ax[j] += mi * pair * rx;
+      az[j] += mi * pair * rz;
+      const double both = fi * fluid[j], gr = gx * rx + gz * rz;
+      sdr += m[j] * w[j] * iwi * vr * f + both * diff_.rate(rhoi, rho[j], f, vol[j], gr);
+      dr[j] += mi * wi * iw[j] * vr * f + both * diff_.rate(rho[j], rhoi, f, voli, -gr);
+      mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
+    }
+    ax_[i] += sax, az_[i] += saz, drho_[i] += sdr;
+    return mu;
+  }
+
+  // Rates into the particles: gravity added for fluid; continuity for walls if dynamic (Crespo
+  // et al. 2007); a body particle's ax, az are left alone (they hold its rigid acceleration, set
+  // by the coupling) and its fluid force goes to the body-force fields.
+  RateStats finish(Particles& p, const CellList& cells, double max_mu) const {
     const std::size_t n = p.size();
-    double max_a2 = 0, max_mu = 0, max_c = 0;
-#pragma omp parallel for schedule(static, 256) reduction(max : max_a2, max_mu, max_c)
+    double max_a2 = 0, max_c = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_a2, max_c)
     for (std::size_t i = 0; i < n; ++i) {
-      const auto kind = static_cast<Kind>(p.kind[i]);
-      if (kind == Kind::fluid) {
-        max_mu = std::max(max_mu, fluid_rates(p, cells, i));
+      if (fluid_[i] > 0) {
+        p.ax[i] = ax_[i] + fp_.gx, p.az[i] = az_[i] + fp_.gz, p.drho[i] = drho_[i];
         max_a2 = std::max(max_a2, p.ax[i] * p.ax[i] + p.az[i] * p.az[i]);
         max_c = std::max(max_c, c_[i]);
-      } else if (kind == Kind::body) {
-        max_mu = std::max(max_mu, solid_rates<true>(p, cells, i));
-      } else if (fp_.walls_evolve) {
-        max_mu = std::max(max_mu, solid_rates<false>(p, cells, i));
+      } else {
+        if (fp_.walls_evolve) p.drho[i] = drho_[i];
+        if (fp_.body_force >= 0 && p.kind[i] == static_cast<std::uint8_t>(Kind::body)) body_force(p, cells, i);
       }
     }
     return {std::sqrt(max_a2), max_mu, max_c};
   }
 
- private:
-  // Continuity, momentum, viscosity and diffusion of fluid particle i; returns its max μ.
-  double fluid_rates(Particles& p, const CellList& cells, std::size_t i) const {
-    const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
+  // The fluid's pressure and viscous force on body particle i: the exact opposite of what the
+  // fluid receives from it in pairs() (same terms), kept apart for the body files.
+  void body_force(Particles& p, const CellList& cells, std::size_t i) const {
+    const double r2max = kernel_.support() * kernel_.support();
     const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i];
-    const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], inv_wi = 1.0 / wi, ci = c_[i];
-    double ax = 0, az = 0, drho = 0, mu = 0;
+    const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], ci = c_[i];
+    double fpx = 0, fpz = 0, fvx = 0, fvz = 0;
     const std::uint32_t c = cells.cell_of(i);
     for (int dz = -1; dz <= 1; ++dz)
       for (std::uint32_t j = cells.row_begin(c, dz), je = cells.row_end(c, dz); j < je; ++j) {
-        const double rx = xi - p.x[j], rz = zi - p.z[j], r2 = rx * rx + rz * rz;
-        if (r2 >= r2max || r2 < 1e-24) continue;
-        const double f = kernel_.f(std::sqrt(r2));
-        const double vr = (vxi - p.vx[j]) * rx + (vzi - p.vz[j]) * rz;
-        const double mj = p.m[j], rhoj = p.rho[j];
-        const double fluid_j = p.kind[j] == static_cast<std::uint8_t>(Kind::fluid) ? 1.0 : 0.0;
-        drho += mj * w_[j] * inv_wi * vr * f + fluid_j * diff_.rate(rhoi, rhoj, f, mj / rhoj, fp_.gx * rx + fp_.gz * rz);
-        mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
-        const double coef = mj * (ui * w_[j] + wi * u_[j] + visc_.pi(vr, r2, rhoi, rhoj, ci, c_[j])) * f;
-        ax -= coef * rx;
-        az -= coef * rz;
-      }
-    p.drho[i] = drho;
-    p.ax[i] = ax + fp_.gx;
-    p.az[i] = az + fp_.gz;
-    return mu;
-  }
-
-  // Wall or body particle i: continuity from the fluid if dynamic (Crespo et al. 2007) and, for
-  // a body, the fluid's pressure and viscous force on it, the exact opposite of what the fluid
-  // receives (same pair terms as fluid_rates); returns its max μ. Accelerations are not written:
-  // a body particle's ax, az hold its rigid acceleration, set by the coupling.
-  template <bool kForces>
-  double solid_rates(Particles& p, const CellList& cells, std::size_t i) const {
-    const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
-    const double xi = p.x[i], zi = p.z[i], vxi = p.vx[i], vzi = p.vz[i];
-    const double rhoi = p.rho[i], ui = u_[i], wi = w_[i], inv_wi = 1.0 / wi, ci = c_[i];
-    double drho = 0, mu = 0, fpx = 0, fpz = 0, fvx = 0, fvz = 0;
-    const std::uint32_t c = cells.cell_of(i);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (std::uint32_t j = cells.row_begin(c, dz), je = cells.row_end(c, dz); j < je; ++j) {
-        if (p.kind[j] != static_cast<std::uint8_t>(Kind::fluid)) continue;
+        if (fluid_[j] == 0) continue;
         const double rx = xi - p.x[j], rz = zi - p.z[j], r2 = rx * rx + rz * rz;
         if (r2 >= r2max || r2 < 1e-24) continue;
         const double f = kernel_.f(std::sqrt(r2)), mj = p.m[j];
         const double vr = (vxi - p.vx[j]) * rx + (vzi - p.vz[j]) * rz;
-        drho += mj * w_[j] * inv_wi * vr * f;
-        mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
-        if constexpr (kForces) {
-          const double cp = mj * (ui * w_[j] + wi * u_[j]) * f;
-          const double cv = mj * visc_.pi(vr, r2, rhoi, p.rho[j], ci, c_[j]) * f;
-          fpx -= cp * rx, fpz -= cp * rz, fvx -= cv * rx, fvz -= cv * rz;
-        }
+        const double cp = mj * (ui * w_[j] + wi * u_[j]) * f;
+        const double cv = mj * visc_.pi(vr, r2, rhoi, p.rho[j], ci, c_[j]) * f;
+        fpx -= cp * rx, fpz -= cp * rz, fvx -= cv * rx, fvz -= cv * rz;
       }
-    if (fp_.walls_evolve) p.drho[i] = drho;
-    if constexpr (kForces) {
-      const double mi = p.m[i];
-      auto& F = p.fields;
-      const auto k = static_cast<std::size_t>(fp_.body_force);
-      F[k][i] = mi * fpx, F[k + 1][i] = mi * fpz, F[k + 2][i] = mi * fvx, F[k + 3][i] = mi * fvz;
-    }
-    return mu;
+    const double mi = p.m[i];
+    auto& F = p.fields;
+    const auto k = static_cast<std::size_t>(fp_.body_force);
+    F[k][i] = mi * fpx, F[k + 1][i] = mi * fpz, F[k + 2][i] = mi * fvx, F[k + 3][i] = mi * fvz;
   }
 
-  // Per-particle factors of the σ formulation: the pressure term of Eq. 12 is
+  // Per-particle factors, and zeroed sums. σ formulation: the pressure term of Eq. 12 is
   // u_a w_b + w_a u_b with u = p/ρ^σ, w = ρ^(σ−2); continuity weighs m_b by w_b / w_a.
   void prepare(const Particles& p) {
     const std::size_t n = p.size();
-    u_.resize(n), w_.resize(n), c_.resize(n);
+    for (auto* v : {&u_, &w_, &iw_, &c_, &vol_, &fluid_, &ax_, &az_, &drho_}) v->resize(n);
+    x_ = p.x.data(), z_ = p.z.data(), vx_ = p.vx.data(), vz_ = p.vz.data();
+    rho_ = p.rho.data(), m_ = p.m.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const double r = p.rho[i];
       w_[i] = fp_.sigma == 2 ? 1.0 : 1.0 / r;
+      iw_[i] = fp_.sigma == 2 ? 1.0 : r;
       u_[i] = p.p[i] * (fp_.sigma == 2 ? 1.0 / (r * r) : 1.0 / r);
       c_[i] = fp_.eos.sound_speed(r);
+      vol_[i] = p.m[i] / r;
+      fluid_[i] = p.kind[i] == static_cast<std::uint8_t>(Kind::fluid) ? 1.0 : 0.0;
+      ax_[i] = az_[i] = drho_[i] = 0;
     }
   }
 
@@ -145,7 +176,9 @@ class FusedInteraction final : public InteractionPass {
   Kernel kernel_;
   Viscosity visc_;
   Diffusion diff_;
-  std::vector<double> u_, w_, c_;
+  const double *x_ = nullptr, *z_ = nullptr, *vx_ = nullptr, *vz_ = nullptr, *rho_ = nullptr, *m_ = nullptr;
+  std::vector<double> u_, w_, iw_, c_, vol_, fluid_;
+  std::vector<double> ax_, az_, drho_;  // pair sums
 };
 
 }  // namespace keel
