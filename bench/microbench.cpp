@@ -1,6 +1,7 @@
 // Google Benchmark microbenchmarks of the step's phases on the default dam break refined to N
-// fluid particles: the cell sort and neighbour rebuild, one interaction pass (the fused gather
-// loop of the default physics), and one whole step. Items per second = particles per second.
+// fluid particles: the cell sort and neighbour rebuild, each interaction pass (the fused pair
+// loop of the default physics; the Adami wall pass when the scene asks for those walls), and one
+// whole step. Items per second = particles per second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -36,6 +37,19 @@ void BM_InteractionPass(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(p.size()));
 }
 
+void BM_AdamiWallPass(benchmark::State& state) {
+  keel::Scene s = dam_break(state.range(0));
+  s.boundary = "adami";
+  keel::Simulation sim(s);
+  sim.step();
+  keel::Particles p = sim.particles();
+  const std::size_t volume = p.add_field();
+  for (std::size_t i = 0; i < p.size(); ++i) p.fields[volume][i] = p.m[i] / p.rho[i];
+  auto pass = keel::build_wall_pass(s, sim.fluid_params(), volume);
+  for (auto _ : state) pass->apply(p, sim.cells());
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(p.size()));
+}
+
 void BM_Step(benchmark::State& state) {
   keel::Simulation sim(dam_break(state.range(0)));
   sim.step();
@@ -45,6 +59,7 @@ void BM_Step(benchmark::State& state) {
 
 BENCHMARK(BM_CellSort)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractionPass)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamiWallPass)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -48,9 +48,9 @@ void CellList::sort(Particles& p) {
   for (std::size_t c = 0; c < count_.size(); ++c) count_[c] = start_[c];
   for (std::size_t i = 0; i < n; ++i) order_[count_[cell_idx_[i]]++] = static_cast<std::uint32_t>(i);
 
-  for (auto* v : {&p.x, &p.z, &p.vx, &p.vz, &p.rho, &p.p, &p.m, &p.ax, &p.az, &p.drho,
-                  &p.x0, &p.z0, &p.vx0, &p.vz0, &p.rho0})
-    permute(*v, scratch_d_);
+  // the step's scratch (drho and the start-of-step copies) is rewritten before it is read again;
+  // ax, az travel because a body particle's hold its rigid acceleration
+  for (auto* v : {&p.x, &p.z, &p.vx, &p.vz, &p.rho, &p.p, &p.m, &p.ax, &p.az}) permute(*v, scratch_d_);
   for (auto& v : p.fields) permute(v, scratch_d_);
   permute(p.kind, scratch_u8_);
   permute(p.id, scratch_i64_);

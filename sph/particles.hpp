@@ -14,7 +14,8 @@ struct Particles {
   std::vector<double> x, z, vx, vz, rho, p, m;
   std::vector<std::uint8_t> kind;
   std::vector<std::int64_t> id;  // stable across reorders
-  // rates from the interaction pass
+  // rates from the interaction pass (drho, like the next five, is not kept in order by the cell
+  // sort: each step writes it before reading it)
   std::vector<double> ax, az, drho;
   // state at the start of the step (integrators)
   std::vector<double> x0, z0, vx0, vz0, rho0;

@@ -107,13 +107,13 @@ TEST(CellList, PointsOutsideGridAreClampedAndFindNeighbours) {
   }
 }
 
-// Tag every field with a function of the stable id, sort, and check the tags followed.
+// Tag every field the sort keeps in order with a function of the stable id, sort, and check the
+// tags followed (drho and the start-of-step copies are step scratch, not kept).
 void tag_fields(Particles& p, std::size_t field) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double id = static_cast<double>(p.id[i]);
     p.vx[i] = 3 * id; p.vz[i] = -id; p.rho[i] = 1000 + id; p.p[i] = 7 * id; p.m[i] = 1 + id;
-    p.ax[i] = 11 * id; p.az[i] = 13 * id; p.drho[i] = 17 * id;
-    p.x0[i] = p.x[i]; p.z0[i] = p.z[i]; p.vx0[i] = 19 * id; p.vz0[i] = 23 * id; p.rho0[i] = 29 * id;
+    p.ax[i] = 11 * id; p.az[i] = 13 * id;
     p.fields[field][i] = 31 * id;
     p.kind[i] = static_cast<std::uint8_t>(p.id[i] % 3);
   }
@@ -124,9 +124,7 @@ void expect_tags_followed(const Particles& p, std::size_t field) {
     const double id = static_cast<double>(p.id[i]);
     EXPECT_EQ(p.vx[i], 3 * id); EXPECT_EQ(p.vz[i], -id); EXPECT_EQ(p.rho[i], 1000 + id);
     EXPECT_EQ(p.p[i], 7 * id); EXPECT_EQ(p.m[i], 1 + id); EXPECT_EQ(p.ax[i], 11 * id);
-    EXPECT_EQ(p.az[i], 13 * id); EXPECT_EQ(p.drho[i], 17 * id); EXPECT_EQ(p.x0[i], p.x[i]);
-    EXPECT_EQ(p.z0[i], p.z[i]); EXPECT_EQ(p.vx0[i], 19 * id); EXPECT_EQ(p.vz0[i], 23 * id);
-    EXPECT_EQ(p.rho0[i], 29 * id); EXPECT_EQ(p.fields[field][i], 31 * id);
+    EXPECT_EQ(p.az[i], 13 * id); EXPECT_EQ(p.fields[field][i], 31 * id);
     EXPECT_EQ(p.kind[i], static_cast<std::uint8_t>(p.id[i] % 3));
   }
 }
