@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bodies/bullet_world.hpp"
@@ -14,10 +15,13 @@ namespace keel {
 
 // A dynamics world with a named point between "forces added to velocities" and "positions
 // integrated": the paper's contact law acts there (a pre-tick callback would be too early).
+// before_step, before_solve and after_velocities run at each Bullet step (dt: its length);
+// after_steps once per BulletWorld::step, after all its Bullet steps.
 class ContactWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
   std::function<void(double dt)> before_step, before_solve, after_velocities;
+  std::function<void()> after_steps;
   double step_dt = 0;
 
  protected:
@@ -59,6 +63,16 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<StaticSolid> walls;
   std::vector<double> angle;  // last angle read, to unwrap atan2 into a continuous angle
+  // Bullet steps per BulletWorld::step (a contact model may ask for more than one)
+  int substeps = 1;
+  struct Load {
+    double fx = 0, fz = 0, torque = 0;
+  };
+  struct Pose {
+    double x = 0, z = 0, angle = 0;
+  };
+  std::vector<Load> load;  // per body: held over the whole step, every Bullet step
+  std::vector<std::optional<Pose>> goal;  // per body: an imposed pose for the end of the step
 
   ~Impl() {
     for (auto& b : bodies) world.removeRigidBody(b.get());

@@ -77,6 +77,37 @@ void wall_segments(const WallShape& w, double t, double tol, double max_turn, St
   }
 }
 
+// One Bullet step of dt. Bullet clears the forces after each step: the load is applied anew.
+// A kinematic body is put where it is a fraction `reached` of the way to its goal (Bullet
+// gives it the velocity of that move).
+void bullet_step(BulletWorld::Impl& w, double dt, double reached, const std::vector<BulletWorld::Impl::Pose>& from) {
+  for (std::size_t k = 0; k < w.bodies.size(); ++k) {
+    btRigidBody& b = *w.bodies[k];
+    b.clearForces();
+    b.applyCentralForce(btVector3(w.load[k].fx, 0, w.load[k].fz));
+    b.applyTorque(btVector3(0, -w.load[k].torque, 0));
+    if (!w.goal[k]) continue;
+    const BulletWorld::Impl::Pose &a = from[k], &g = *w.goal[k];
+    const double x = a.x + reached * (g.x - a.x), z = a.z + reached * (g.z - a.z);
+    b.setWorldTransform(btTransform(planar_rotation(a.angle + reached * (g.angle - a.angle)), btVector3(x, 0, z)));
+  }
+  w.world.step_dt = dt;
+  if (w.world.before_step) w.world.before_step(dt);
+  w.world.stepSimulation(dt, 0);
+  // the factors filter forces, not velocities: keep the motion planar ourselves
+  for (auto& b : w.bodies) {
+    const btVector3 v = b->getLinearVelocity(), r = b->getAngularVelocity();
+    b->setLinearVelocity(btVector3(v.x(), 0, v.z()));
+    b->setAngularVelocity(btVector3(0, r.y(), 0));
+  }
+  for (std::size_t k = 0; k < w.bodies.size(); ++k) {
+    const btMatrix3x3& r = w.bodies[k]->getCenterOfMassTransform().getBasis();
+    const double wrapped = std::atan2(r[2][0], r[0][0]);  // image of x: (cos θ, ·, sin θ)
+    double& a = w.angle[k];
+    a += std::remainder(wrapped - a, 2 * std::numbers::pi);
+  }
+}
+
 }  // namespace
 
 BulletWorld::BulletWorld(Vec2 gravity) : impl_(std::make_unique<Impl>()) {
@@ -104,37 +135,25 @@ int BulletWorld::add(const BodyShape& shape, const std::string& motion, double m
   impl_->shapes.push_back(std::move(cshape));
   impl_->bodies.push_back(std::move(body));
   impl_->angle.push_back(start.angle);
+  impl_->load.emplace_back();
+  impl_->goal.emplace_back();
   return static_cast<int>(impl_->bodies.size()) - 1;
 }
 
-void BulletWorld::set_load(int k, double fx, double fz, double torque) {
-  btRigidBody& b = *impl_->bodies[k];
-  b.clearForces();
-  b.applyCentralForce(btVector3(fx, 0, fz));
-  b.applyTorque(btVector3(0, -torque, 0));
-}
+void BulletWorld::set_load(int k, double fx, double fz, double torque) { impl_->load[k] = {fx, fz, torque}; }
 
-void BulletWorld::set_pose(int k, double x, double z, double angle) {
-  btRigidBody& b = *impl_->bodies[k];
-  b.setWorldTransform(btTransform(planar_rotation(angle), btVector3(x, 0, z)));
-}
+void BulletWorld::set_pose(int k, double x, double z, double angle) { impl_->goal[k] = Impl::Pose{x, z, angle}; }
 
 void BulletWorld::step(double dt) {
-  impl_->world.step_dt = dt;
-  if (impl_->world.before_step) impl_->world.before_step(dt);
-  impl_->world.stepSimulation(dt, 0);
-  // the factors filter forces, not velocities: keep the motion planar ourselves
-  for (auto& b : impl_->bodies) {
-    const btVector3 v = b->getLinearVelocity(), w = b->getAngularVelocity();
-    b->setLinearVelocity(btVector3(v.x(), 0, v.z()));
-    b->setAngularVelocity(btVector3(0, w.y(), 0));
+  Impl& w = *impl_;
+  std::vector<Impl::Pose> from(w.bodies.size());
+  for (std::size_t k = 0; k < w.bodies.size(); ++k) {
+    const BodyState s = state(static_cast<int>(k));
+    from[k] = {s.x, s.z, s.angle};
   }
-  for (std::size_t k = 0; k < impl_->bodies.size(); ++k) {
-    const btMatrix3x3& r = impl_->bodies[k]->getCenterOfMassTransform().getBasis();
-    const double wrapped = std::atan2(r[2][0], r[0][0]);  // image of x: (cos θ, ·, sin θ)
-    double& a = impl_->angle[k];
-    a += std::remainder(wrapped - a, 2 * std::numbers::pi);
-  }
+  for (int i = 1; i <= w.substeps; ++i) bullet_step(w, dt / w.substeps, static_cast<double>(i) / w.substeps, from);
+  for (auto& g : w.goal) g.reset();
+  if (w.world.after_steps) w.world.after_steps();
 }
 
 void BulletWorld::add_walls(const std::vector<WallShape>& walls, double thickness, double tolerance,

@@ -30,7 +30,9 @@ class BulletWorld {
   void set_load(int body, double fx, double fz, double torque);
   // Pose of a kinematic body at the end of the next step.
   void set_pose(int body, double x, double z, double angle);
-  // One Bullet step of exactly dt (no substeps, so it keeps the SPH clock).
+  // A step of exactly dt (it keeps the SPH clock): one Bullet step, or as many equal ones as
+  // the contact model asks for (Impl::substeps), under the same load, the imposed bodies moved
+  // along a straight line to their pose.
   void step(double dt);
   BodyState state(int body) const;
 

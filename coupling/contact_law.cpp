@@ -212,16 +212,23 @@ class PaperContact final : public ContactModel {
   std::vector<std::vector<Touch>> touching_;  // per body: the contacts kept at the last step
 };
 
-// Bullet's own contact, made honest about the time step: contact points only once the shapes
-// touch (no speculative contacts, whose early response depends on dt), penetration recovered by
-// split impulses (never by velocity), and restitution applied at every approach speed above
-// 3 |g| dt (below it a resting body would jitter). r maps to Bullet's restitution (the walls
-// take 1: Bullet multiplies the pair's values) and the Coulomb coefficient to its friction.
+// Bullet's own contact (sequential impulses, Catto 2005), made honest about the time step:
+//  - a contact acts only once the shapes touch (processing threshold 0): a point Bullet finds
+//    ahead of the touch would aim at v·n = r u − gap/dt, a loss that grows as dt shrinks;
+//  - penetration is recovered by split impulses, never by velocity;
+//  - restitution applies at every approach speed above 3 |g| h (below it a resting body would
+//    jitter), h the length of a Bullet step;
+//  - Bullet finds an impact at the first step after the touch and its impulse also cancels
+//    that step's gravity, so a bounce leaves at r u + O(|g| h): kSubsteps Bullet steps per SPH
+//    step keep that within |g| dt / (kSubsteps u) of r, 2 % for a bounce that lasts 10 dt.
+// The paper's r is Bullet's restitution (the walls take 1: Bullet multiplies the pair's
+// values) and the Coulomb coefficient its friction; the paper's f has no Bullet counterpart.
 class BulletContact final : public ContactModel {
  public:
   BulletContact(const ContactSpec& spec, BulletWorld& world, const std::vector<std::string>& motions, Vec2 g)
-      : ContactModel(motions.size()), w_(world.native()), g_(std::hypot(g[0], g[1])) {
+      : ContactModel(motions.size()), w_(world.native()), g_(std::hypot(g[0], g[1])), tally_(motions.size()) {
     gContactBreakingThreshold = 1e-6;
+    w_.substeps = kSubsteps;
     btContactSolverInfo& info = w_.world.getSolverInfo();
     info.m_splitImpulse = 1;
     info.m_splitImpulsePenetrationThreshold = 1e30;  // always split
@@ -235,6 +242,7 @@ class BulletContact final : public ContactModel {
       b->setRestitution(spec.restitution);
       b->setFriction(spec.coulomb);
       b->setRollingFriction(0);
+      b->setContactProcessingThreshold(0);
       // continuous collision detection: a body that would cross more than half its size in
       // one step is stopped at the time of impact (else it tunnels through walls at large dt)
       btVector3 lo, hi;
@@ -248,15 +256,12 @@ class BulletContact final : public ContactModel {
       w_.world.addCollisionObject(wall.object.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::DefaultFilter);
       wall.object->setRestitution(1.0);
       wall.object->setFriction(1.0);
+      wall.object->setContactProcessingThreshold(0);
     }
-    w_.world.before_step = [this](double dt) { w_.world.getSolverInfo().m_restitutionVelocityThreshold = 3 * g_ * dt; };
-    // Bullet's solver adds this step's dt F/M and the contact impulses together: the energy the
-    // contacts take is the kinetic energy of v + dt F/M minus what the solver leaves
-    w_.world.before_solve = [this](double dt) {
-      for (std::size_t k = 0; k < w_.bodies.size(); ++k) before_[k] = kinetic_after_forces(*w_.bodies[k], dt);
-    };
-    w_.world.after_velocities = [this](double) { record_losses(); };
-    before_.assign(w_.bodies.size(), 0.0);
+    w_.world.before_step = [this](double h) { w_.world.getSolverInfo().m_restitutionVelocityThreshold = 3 * g_ * h; };
+    w_.world.before_solve = [this](double h) { before_solve(h); };
+    w_.world.after_velocities = [this](double) { after_velocities(); };
+    w_.world.after_steps = [this] { record_losses(); };
   }
   std::string name() const override { return "contact:bullet"; }
 
@@ -269,16 +274,41 @@ class BulletContact final : public ContactModel {
     return 0.5 * v.length2() / b.getInvMass() + (iy > 0 ? 0.5 * w * w / iy : 0.0);
   }
 
-  void record_losses() {
+  // Bullet's solver adds a Bullet step's h F/M and the contact impulses together: the energy
+  // the contacts take is the kinetic energy of v + h F/M minus what the solver leaves.
+  void before_solve(double h) {
     for (std::size_t k = 0; k < w_.bodies.size(); ++k) {
-      const double lost = before_[k] - kinetic(*w_.bodies[k]);
-      if (std::abs(lost) > 1e-12) record({time_, static_cast<int>(k), -1, false, 0, 0, before_[k], lost});
+      Tally& t = tally_[k];
+      t.offered = kinetic_after_forces(*w_.bodies[k], h);
+      if (t.first < 0) t.first = t.offered;
     }
   }
 
+  void after_velocities() {
+    for (std::size_t k = 0; k < w_.bodies.size(); ++k) tally_[k].lost += tally_[k].offered - kinetic(*w_.bodies[k]);
+  }
+
+  // one event per body and SPH step, whatever the number of Bullet steps in it
+  void record_losses() {
+    for (std::size_t k = 0; k < w_.bodies.size(); ++k) {
+      Tally& t = tally_[k];
+      if (std::abs(t.lost) > 1e-12) record({time_, static_cast<int>(k), -1, false, 0, 0, t.first, t.lost});
+      t = Tally{};
+    }
+  }
+
+  // Bullet steps per SPH step (see the class comment)
+  static constexpr int kSubsteps = 10;
+
+  // per body, over one SPH step: the kinetic energy offered to the solver at its first and at
+  // the current Bullet step, and what the contacts took
+  struct Tally {
+    double first = -1, offered = 0, lost = 0;
+  };
+
   BulletWorld::Impl& w_;
   double g_;
-  std::vector<double> before_;
+  std::vector<Tally> tally_;
 };
 
 }  // namespace

@@ -178,24 +178,31 @@ density = )" + std::to_string(rho_b) + R"(
 
 // Each bounce of a dropped cylinder leaves at r times the speed it arrived with, at time steps
 // from 1e-2 to 1e-5 s. The speeds at the contact height z_c come from each free flight's
-// invariant under Bullet's semi-implicit Euler, H = v²/2 + g z − g v dt/2 (exactly constant in
-// free flight whatever dt): at z_c, with E = H − g z_c, a flight leaves at u² − g dt u = 2E
-// and arrives at u² + g dt u = 2E, so the measure itself does not depend on dt.
+// invariant under the bodies' semi-implicit Euler of step h, H = v²/2 + g z − g v h/2 (exactly
+// constant in free flight whatever h): at z_c, with E = H − g z_c, a flight leaves at
+// u² − g h u = 2E and arrives at u² + g h u = 2E, so the measure itself does not depend on the
+// step. h is dt, or dt/n when the contact model runs n Bullet steps per SPH step (Bullet's
+// does): it is read off the first step of the drop, from rest, z1 − z0 = −g dt (dt + h)/2.
 void expect_rebounds(const std::string& contact, double contact_z, const std::vector<double>& dts,
                      double min_speed) {
   for (double dt : dts) {
-    const double t_end = 0.6;
-    const Scene s = load_scene_text(floor_scene(contact, 0.22, dt, t_end), "drop.toml");
+    const double t_end = 0.6, z0 = 0.22;
+    const Scene s = load_scene_text(floor_scene(contact, z0, dt, t_end), "drop.toml");
     const CoupledRun run = build_run(s);
-    auto leaves = [&](double E) { return 0.5 * (kG * dt + std::sqrt(kG * kG * dt * dt + 8 * E)); };
-    auto arrives = [&](double E) { return 0.5 * (-kG * dt + std::sqrt(kG * kG * dt * dt + 8 * E)); };
-    double prev_vz = 0, arrival = arrives(kG * (0.22 - contact_z));  // the drop starts at rest
+    double h = 0;
+    auto leaves = [&](double E) { return 0.5 * (kG * h + std::sqrt(kG * kG * h * h + 8 * E)); };
+    auto arrives = [&](double E) { return 0.5 * (-kG * h + std::sqrt(kG * kG * h * h + 8 * E)); };
+    double prev_vz = 0, arrival = 0;
     std::vector<double> ratios;
     run_to(*run.sim, t_end, [&](const Simulation&) {
       const BodyState& b = run.bodies->state(0);
+      if (h == 0) {
+        h = -2 * (b.z - z0) / (kG * dt) - dt;
+        arrival = arrives(kG * (z0 - contact_z));  // the drop starts at rest
+      }
       // the top of a flight; bounces that last under 10 steps are not resolved by that dt
       if (prev_vz > 0 && b.vz <= 0 && 2 * arrival / kG > 10 * dt && arrival > min_speed) {
-        const double E = 0.5 * b.vz * b.vz + kG * b.z - 0.5 * kG * b.vz * dt - kG * contact_z;
+        const double E = 0.5 * b.vz * b.vz + kG * b.z - 0.5 * kG * b.vz * h - kG * contact_z;
         ratios.push_back(leaves(E) / arrival);
         arrival = arrives(E);
       }
@@ -210,11 +217,15 @@ TEST(Restitution, PaperLawReboundsAtRAtEveryDt) {
   expect_rebounds("model = \"paper\"\nrestitution = 0.5", 0.02 + 0.005, {1e-2, 1e-3, 1e-4, 1e-5}, 0.0);
 }
 
-// Bullet, as tuned in contact_law.cpp, holds r for impacts above 0.4 m/s at dt ≤ 1e-3. Measured
-// and not met: at dt = 1e-2 the contact is found a step late and the ratio is 0.53–0.55; below
-// ~0.25 m/s it drifts (0.42 and less at dt = 1e-5). See the issue note.
-TEST(Restitution, BulletReboundsAtRForFastImpactsUpToDt1e3) {
-  expect_rebounds("model = \"bullet\"\nrestitution = 0.5", 0.02, {1e-3, 1e-4, 1e-5}, 0.4);
+// Bullet, as tuned in contact_law.cpp (a contact acts once the shapes touch, 10 Bullet steps per
+// SPH step), holds r as closely at every dt and impact speed. Measured (rebound / impact speed,
+// impacts from 2 m/s down): dt = 1e-2: 0.502, 0.501; 1e-3: 0.500–0.504 down to 0.12 m/s and
+// 0.514 at 0.06 m/s; 1e-4 and 1e-5: 0.500–0.5004 down to 0.06 m/s. With one Bullet step per SPH
+// step the gravity of the step the impact is found in stays in the bounce (0.53 and 0.55 at
+// dt = 1e-2, 0.54–0.58 below 0.25 m/s at 1e-3); with contacts acting before the touch the
+// bounces below ~0.25 m/s at dt = 1e-5 lose the gap over dt (0.42, then 0.04).
+TEST(Restitution, BulletReboundsAtRAtEveryDt) {
+  expect_rebounds("model = \"bullet\"\nrestitution = 0.5", 0.02, {1e-2, 1e-3, 1e-4, 1e-5}, 0.0);
 }
 
 // A cylinder resting on the floor for 5 s: no jitter above 1e-3 m/s once settled (after
