@@ -46,10 +46,10 @@ BodyCoupling::BodyCoupling(const Scene& scene) : specs_(scene.bodies), gravity_(
   load_.assign(specs_.size(), BodyLoad{});
   fluid_work_.assign(specs_.size(), 0.0);
   if (scene.contact.model.empty()) return;
-  // walls as Bullet solids, 10 dx thick, arcs within 1% of dx of the circle. The paper's law
-  // takes the exact normal of an arc; Bullet's native contact sees the chords, and a body
-  // sliding over them loses a fraction (turn per chord) of its kinetic energy per radian:
-  // chords of 5e-3 rad keep that to 0.5% (finer chords do not help: see the issue note).
+  // walls as Bullet solids, 10 dx thick, arcs within 1% of dx of the circle. Both contact
+  // models take the exact normal of an arc, but Bullet's native contact finds its points on the
+  // chords, and a body sliding over them bumps at each: chords of 5e-3 rad keep the dry tank
+  // within 1.7% of its theory (measured: 2e-2 rad 5.2%, 2e-3 rad 1.6% at 1.7 times the cost).
   const bool native = scene.contact.model == "bullet";
   world_->add_walls(scene.walls, 10 * scene.dx, 0.01 * scene.dx, native ? 5e-3 : 1.0);
   std::vector<std::string> motions;

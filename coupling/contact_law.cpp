@@ -212,12 +212,34 @@ class PaperContact final : public ContactModel {
   std::vector<std::vector<Touch>> touching_;  // per body: the contacts kept at the last step
 };
 
+// Bullet's contact-added callback for the walls: Bullet sees an arc as chords (thin boxes), and
+// where a body overlaps the corner of a box the normal it finds swings with that corner (a
+// 0.5–1° error at an impact, a bump at each chord while sliding). The contact takes the exact
+// normal of the arc at the point instead, as the paper's law does; flat parts keep Bullet's,
+// whose corners are the wall's own.
+bool exact_arc_normal(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int i0,
+                      const btCollisionObjectWrapper* w1, int, int i1) {
+  auto parts_of = [](const btCollisionObjectWrapper* w) {
+    return static_cast<const std::vector<WallPart>*>(w->getCollisionObject()->getUserPointer());
+  };
+  const std::vector<WallPart>* parts0 = parts_of(w0);
+  const std::vector<WallPart>* parts = parts0 ? parts0 : parts_of(w1);
+  const int part = parts0 ? i0 : i1;  // the compound child: a wall segment
+  if (!parts || part < 0 || part >= static_cast<int>(parts->size()) || (*parts)[part].kappa == 0) return false;
+  const btVector3 q = parts0 ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
+  const Vec2 n = (*parts)[part].normal_at(q.x(), q.z());  // out of the wall
+  const btVector3 out(n[0], 0, n[1]);
+  cp.m_normalWorldOnB = parts0 ? -out : out;  // Bullet's normal points from B to A
+  return false;
+}
+
 // Bullet's own contact (sequential impulses, Catto 2005), made honest about the time step:
 //  - a contact acts only once the shapes touch (processing threshold 0): a point Bullet finds
 //    ahead of the touch would aim at v·n = r u − gap/dt, a loss that grows as dt shrinks;
 //  - penetration is recovered by split impulses, never by velocity;
 //  - restitution applies at every approach speed above 3 |g| h (below it a resting body would
 //    jitter), h the length of a Bullet step;
+//  - on an arc the contact normal is the arc's, not the chord's (exact_arc_normal);
 //  - Bullet finds an impact at the first step after the touch and its impulse also cancels
 //    that step's gravity, so a bounce leaves at r u + O(|g| h): kSubsteps Bullet steps per SPH
 //    step keep that within |g| dt / (kSubsteps u) of r, 2 % for a bounce that lasts 10 dt.
@@ -228,6 +250,7 @@ class BulletContact final : public ContactModel {
   BulletContact(const ContactSpec& spec, BulletWorld& world, const std::vector<std::string>& motions, Vec2 g)
       : ContactModel(motions.size()), w_(world.native()), g_(std::hypot(g[0], g[1])), tally_(motions.size()) {
     gContactBreakingThreshold = 1e-6;
+    gContactAddedCallback = exact_arc_normal;
     w_.substeps = kSubsteps;
     btContactSolverInfo& info = w_.world.getSolverInfo();
     info.m_splitImpulse = 1;
@@ -257,6 +280,8 @@ class BulletContact final : public ContactModel {
       wall.object->setRestitution(1.0);
       wall.object->setFriction(1.0);
       wall.object->setContactProcessingThreshold(0);
+      wall.object->setUserPointer(&wall.parts);
+      wall.object->setCollisionFlags(wall.object->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     }
     w_.world.before_step = [this](double h) { w_.world.getSolverInfo().m_restitutionVelocityThreshold = 3 * g_ * h; };
     w_.world.before_solve = [this](double h) { before_solve(h); };

@@ -106,6 +106,15 @@ TEST(DryTank, CurvatureAwarePaperLawMatchesTheory) {
   EXPECT_LT(r.energy_error, 2e-3) << "energy + contact losses must stay constant";
 }
 
+// Bullet's native contact (r = 0; frictionless: the body's Coulomb coefficient is 0) on the
+// tank seen as chords, with the arc's normal at each contact: measured 1.74% (13.4% with the
+// chords' own normals and one Bullet step per SPH step).
+TEST(DryTank, BulletMatchesTheory) {
+  const DryResult r = run_dry({"contact={model=\"bullet\", restitution=0.0}"}, 0.0);
+  EXPECT_LT(r.velocity_error, 0.02);
+  EXPECT_LT(r.energy_error, 2e-3) << "energy + contact losses must stay constant";
+}
+
 // The law as published (keep while n·F ≤ 0) releases the sliding body as soon as it is above
 // the equator, where gravity pulls it off the wall, and catches it again with a string of small
 // inelastic impacts: the damping and phase lag the seed reports. It still gets the impact times.
