@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
 # Installs keel's build and test dependencies from Debian 12 packages (run as root).
+# --bench also installs what bench/vs_pysph.py needs (PySPH, python3-pysph); CI does not.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
+bench=0
+for a in "$@"; do
+  case "$a" in
+    --bench) bench=1 ;;
+    *) echo "usage: $0 [--bench]" >&2; exit 2 ;;
+  esac
+done
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO apt-get update -qq
@@ -10,4 +18,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libhdf5-dev libcli11-dev libgtest-dev libtomlplusplus-dev libbullet-dev libbenchmark-dev \
   libopenmpi-dev openmpi-bin \
   python3 python3-numpy python3-matplotlib python3-h5py >/dev/null
+if [ "$bench" -eq 1 ]; then
+  $SUDO apt-get install -y -qq --no-install-recommends python3-pysph >/dev/null
+  echo "keel: bench dependencies installed (python3-pysph)"
+fi
 echo "keel: dependencies installed"

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""keel against PySPH on PySPH's 2D dam break, same geometry, particle spacing and threads.
+
+Runs keel on bench/pysph_dam_break.toml and PySPH's own example pysph.examples.dam_break_2d
+(scheme wcsph, through bench/pysph_dam_break.py) to the same simulated time, on each thread
+count, `--repeats` times (keel and PySPH back to back, alternating which goes first), and
+prints the medians: particle-steps per second (all particles, fluid + wall, as each code counts
+them) and the wall time to simulate --tf seconds (time to solution: the fair figure, since the
+two take different steps and keel makes two rate evaluations per step, PySPH's PEC one), with
+the ratios keel/PySPH. PySPH's Cython compile (cached in ~/.pysph) and both codes' set-up are
+outside the timings; a short PySPH warm-up run comes first.
+
+    /usr/bin/python3 bench/vs_pysph.py                          # dx = 1/70 m, 1 and 2 threads, 3 repeats
+    /usr/bin/python3 bench/vs_pysph.py --dx 0.0125 --repeats 5 --threads 2
+
+Needs python3-pysph (bash scripts/install_deps.sh --bench) and a Release build of keel.
+Raw runs go to OUT/results.json (default out/vs_pysph/).
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = os.path.join(ROOT, "bench", "pysph_dam_break.toml")
+DRIVER = os.path.join(ROOT, "bench", "pysph_dam_break.py")
+PYTHON = "/usr/bin/python3"
+
+
+def keel_geometry(dx):
+    """--set overrides putting keel's particles where PySPH's example puts them at this dx."""
+    h = 0.5 * dx
+    return [
+        "particles.dx=%r" % dx,
+        "walls.0.min=[%r, %r]" % (h, h), "walls.0.max=[%r, 4.0]" % (4.0 - h),
+        "fluid_regions.0.min=[%r, %r]" % (h, h),
+        "fluid_regions.0.max=[%r, %r]" % (1.0 + 3 * h, 2.0 + 3 * h),
+    ]
+
+
+def run_keel(keel, dx, tf, threads, out):
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [keel, "run", SCENE, "--out", out, "--threads", str(threads), "--no-progress",
+           "--set", "case.t_end=%r" % tf]
+    for s in keel_geometry(dx):
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "run.json")) as f:
+        r = json.load(f)
+    if r["status"] != "completed":
+        raise RuntimeError("keel: %s: %s" % (r["status"], r["message"]))
+    snaps = sorted(os.listdir(os.path.join(out, "snapshots")))
+    x_max = float("nan")
+    try:
+        import h5py
+        with h5py.File(os.path.join(out, "snapshots", snaps[-1]), "r") as h:
+            x, kind = h["x"][:], h["kind"][:]
+            x_max = float(x[kind == 0].max())
+    except ImportError:
+        pass
+    p = r["particles"]
+    return {"code": "keel", "threads": threads, "n_fluid": p["fluid"], "n_wall": p["wall"],
+            "steps": r["steps"], "t_simulated": r["t_simulated"], "wall_seconds": r["wall_seconds"],
+            "passes": 2, "fluid_x_max": x_max}
+
+
+def run_pysph(dx, tf, threads, out):
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [PYTHON, DRIVER, "--dx", repr(dx), "--tf", repr(tf), "--threads", str(threads), "--out", out]
+    res = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, text=True)
+    r = json.loads(res.stdout.strip().splitlines()[-1])
+    if not r["completed"]:
+        raise RuntimeError("PySPH did not complete: %s" % r)
+    r["passes"] = 1
+    return r
+
+
+def rates(r):
+    n = r["n_fluid"] + r["n_wall"]
+    r["particle_steps_per_second"] = n * r["steps"] / r["wall_seconds"]
+    return r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dx", type=float, default=1.0 / 70, help="particle spacing, m (default 1/70: 10 011 fluid)")
+    ap.add_argument("--tf", type=float, default=0.35, help="simulated time, s (PySPH's example fails after ~1 s)")
+    ap.add_argument("--threads", default="1,2", help="comma-separated thread counts")
+    ap.add_argument("--repeats", type=int, default=3, help="runs per code and thread count (median)")
+    ap.add_argument("--keel", default=os.path.join(ROOT, "build", "keel"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "vs_pysph"))
+    args = ap.parse_args()
+    threads = [int(t) for t in args.threads.split(",")]
+    os.makedirs(args.out, exist_ok=True)
+    say = lambda *a: print(*a, file=sys.stderr, flush=True)
+
+    say("warm-up: PySPH compiles (or loads from ~/.pysph) its generated code")
+    run_pysph(args.dx, 1e-3, threads[0], os.path.join(args.out, "pysph_warmup"))
+
+    runs = []
+    load0 = os.getloadavg()[0]
+    start = time.time()
+    for rep in range(args.repeats):
+        for t in threads:
+            order = ["keel", "pysph"] if rep % 2 == 0 else ["pysph", "keel"]
+            for code in order:
+                out = os.path.join(args.out, "%s_t%d" % (code, t))
+                r = (run_keel(args.keel, args.dx, args.tf, t, out) if code == "keel"
+                     else run_pysph(args.dx, args.tf, t, out))
+                r = rates(r)
+                r["repeat"] = rep
+                runs.append(r)
+                say("  %-5s %d thread(s), repeat %d: %5d steps, %7.2f s, %.3f M particle-steps/s"
+                    % (code, t, rep + 1, r["steps"], r["wall_seconds"], r["particle_steps_per_second"] / 1e6))
+    with open(os.path.join(args.out, "results.json"), "w") as f:
+        json.dump({"dx": args.dx, "tf": args.tf, "runs": runs}, f, indent=1)
+
+    def med(code, t, key):
+        return statistics.median(r[key] for r in runs if r["code"] == code and r["threads"] == t)
+
+    first = {c: next(r for r in runs if r["code"] == c) for c in ("keel", "pysph")}
+    if first["keel"]["n_fluid"] != first["pysph"]["n_fluid"]:
+        say("warning: fluid particle counts differ")
+    print("\nPySPH dam_break_2d geometry, dx = %.5g m, %g s simulated, median of %d run(s); %.0f s in all;"
+          " 1-min load average %.2f before, %.2f after (others on the cores slow OpenMP runs)"
+          % (args.dx, args.tf, args.repeats, time.time() - start, load0, os.getloadavg()[0]))
+    print("%-6s %-7s %-7s %-7s %-6s %-6s %-9s %-12s %-12s %s" % ("code", "threads", "fluid", "total", "steps",
+          "evals", "wall s", "Mp-steps/s", "Mp-evals/s", "front x"))
+    for t in threads:
+        for c in ("keel", "pysph"):
+            r = first[c]
+            ps = med(c, t, "particle_steps_per_second")
+            print("%-6s %-7d %-7d %-7d %-6d %-6d %-9.2f %-12.3f %-12.3f %.3f" % (
+                c, t, r["n_fluid"], r["n_fluid"] + r["n_wall"], med(c, t, "steps"), r["passes"],
+                med(c, t, "wall_seconds"), ps / 1e6, ps * r["passes"] / 1e6, med(c, t, "fluid_x_max")))
+    print("\nratios keel/PySPH (medians):")
+    print("%-7s %-18s %-18s %s" % ("threads", "particle-steps/s", "time to solution", "keel speed-up"))
+    for t in threads:
+        ps = med("keel", t, "particle_steps_per_second") / med("pysph", t, "particle_steps_per_second")
+        tt = med("keel", t, "wall_seconds") / med("pysph", t, "wall_seconds")
+        print("%-7d %-18.2f %-18.2f x%.2f" % (t, ps, tt, 1 / tt))
+    if len(threads) > 1:
+        t0, t1 = threads[0], threads[-1]
+        print("\nthread scaling %d -> %d: keel x%.2f, PySPH x%.2f" % (t0, t1,
+              med("keel", t0, "wall_seconds") / med("keel", t1, "wall_seconds"),
+              med("pysph", t0, "wall_seconds") / med("pysph", t1, "wall_seconds")))
+
+
+if __name__ == "__main__":
+    main()
