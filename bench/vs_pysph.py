@@ -19,6 +19,7 @@ Raw runs go to OUT/results.json (default out/vs_pysph/).
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -79,6 +80,39 @@ def run_pysph(dx, tf, threads, out):
     return r
 
 
+def cpu_jiffies():
+    """(busy, total) jiffies of all cores from /proc/stat."""
+    with open("/proc/stat") as f:
+        v = [int(x) for x in f.readline().split()[1:]]
+    idle = v[3] + v[4]
+    return sum(v) - idle, sum(v)
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def others_share(before, after, cpu0, cpu1):
+    """Share of the cores that other processes used between two cpu_jiffies() samples."""
+    busy, total = after[0] - before[0], after[1] - before[1]
+    hz = os.sysconf("SC_CLK_TCK")
+    return max(0.0, (busy - (cpu1 - cpu0) * hz) / total) if total > 0 else 0.0
+
+
+def wait_idle(max_seconds, say):
+    """Wait (at most max_seconds) until other processes use under 10% of the cores for 5 s."""
+    deadline = time.time() + max_seconds
+    while True:
+        a = cpu_jiffies()
+        time.sleep(5)
+        share = others_share(a, cpu_jiffies(), 0, 0)
+        if share < 0.1 or time.time() > deadline:
+            if share >= 0.1:
+                say("  (machine still busy: others use %.0f%% of the cores; running anyway)" % (100 * share))
+            return
+
+
 def rates(r):
     n = r["n_fluid"] + r["n_wall"]
     r["particle_steps_per_second"] = n * r["steps"] / r["wall_seconds"]
@@ -91,6 +125,8 @@ def main():
     ap.add_argument("--tf", type=float, default=0.35, help="simulated time, s (PySPH's example fails after ~1 s)")
     ap.add_argument("--threads", default="1,2", help="comma-separated thread counts")
     ap.add_argument("--repeats", type=int, default=3, help="runs per code and thread count (median)")
+    ap.add_argument("--wait-idle", type=float, default=0, metavar="S",
+                    help="before each run, wait up to S seconds for the other processes to leave the cores")
     ap.add_argument("--keel", default=os.path.join(ROOT, "build", "keel"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "vs_pysph"))
     args = ap.parse_args()
@@ -109,13 +145,19 @@ def main():
             order = ["keel", "pysph"] if rep % 2 == 0 else ["pysph", "keel"]
             for code in order:
                 out = os.path.join(args.out, "%s_t%d" % (code, t))
+                if args.wait_idle > 0:
+                    wait_idle(args.wait_idle, say)
+                j0, c0 = cpu_jiffies(), children_cpu()
                 r = (run_keel(args.keel, args.dx, args.tf, t, out) if code == "keel"
                      else run_pysph(args.dx, args.tf, t, out))
                 r = rates(r)
                 r["repeat"] = rep
+                r["others_share"] = others_share(j0, cpu_jiffies(), c0, children_cpu())
                 runs.append(r)
-                say("  %-5s %d thread(s), repeat %d: %5d steps, %7.2f s, %.3f M particle-steps/s"
-                    % (code, t, rep + 1, r["steps"], r["wall_seconds"], r["particle_steps_per_second"] / 1e6))
+                say("  %-5s %d thread(s), repeat %d: %5d steps, %7.2f s, %.3f M particle-steps/s;"
+                    " others used %.0f%% of the cores" % (code, t, rep + 1, r["steps"], r["wall_seconds"],
+                                                         r["particle_steps_per_second"] / 1e6,
+                                                         100 * r["others_share"]))
     with open(os.path.join(args.out, "results.json"), "w") as f:
         json.dump({"dx": args.dx, "tf": args.tf, "runs": runs}, f, indent=1)
 
@@ -126,23 +168,29 @@ def main():
     if first["keel"]["n_fluid"] != first["pysph"]["n_fluid"]:
         say("warning: fluid particle counts differ")
     print("\nPySPH dam_break_2d geometry, dx = %.5g m, %g s simulated, median of %d run(s); %.0f s in all;"
-          " 1-min load average %.2f before, %.2f after (others on the cores slow OpenMP runs)"
+          " 1-min load average %.2f before, %.2f after\n'others': share of the cores other processes used"
+          " during the runs (min-max); they slow OpenMP runs most"
           % (args.dx, args.tf, args.repeats, time.time() - start, load0, os.getloadavg()[0]))
-    print("%-6s %-7s %-7s %-7s %-6s %-6s %-9s %-12s %-12s %s" % ("code", "threads", "fluid", "total", "steps",
-          "evals", "wall s", "Mp-steps/s", "Mp-evals/s", "front x"))
+    print("%-6s %-7s %-7s %-7s %-6s %-6s %-8s %-8s %-11s %-11s %-8s %s" % ("code", "threads", "fluid", "total",
+          "steps", "evals", "wall s", "best s", "Mp-steps/s", "Mp-evals/s", "front x", "others"))
     for t in threads:
         for c in ("keel", "pysph"):
             r = first[c]
             ps = med(c, t, "particle_steps_per_second")
-            print("%-6s %-7d %-7d %-7d %-6d %-6d %-9.2f %-12.3f %-12.3f %.3f" % (
+            mine = [q for q in runs if q["code"] == c and q["threads"] == t]
+            print("%-6s %-7d %-7d %-7d %-6d %-6d %-8.2f %-8.2f %-11.3f %-11.3f %-8.3f %.0f-%.0f%%" % (
                 c, t, r["n_fluid"], r["n_fluid"] + r["n_wall"], med(c, t, "steps"), r["passes"],
-                med(c, t, "wall_seconds"), ps / 1e6, ps * r["passes"] / 1e6, med(c, t, "fluid_x_max")))
-    print("\nratios keel/PySPH (medians):")
+                med(c, t, "wall_seconds"), min(q["wall_seconds"] for q in mine), ps / 1e6,
+                ps * r["passes"] / 1e6, med(c, t, "fluid_x_max"),
+                100 * min(q["others_share"] for q in mine), 100 * max(q["others_share"] for q in mine)))
+    print("\nratios keel/PySPH (medians; in brackets, of the best runs):")
     print("%-7s %-18s %-18s %s" % ("threads", "particle-steps/s", "time to solution", "keel speed-up"))
     for t in threads:
+        best = lambda c: min(q["wall_seconds"] for q in runs if q["code"] == c and q["threads"] == t)
         ps = med("keel", t, "particle_steps_per_second") / med("pysph", t, "particle_steps_per_second")
         tt = med("keel", t, "wall_seconds") / med("pysph", t, "wall_seconds")
-        print("%-7d %-18.2f %-18.2f x%.2f" % (t, ps, tt, 1 / tt))
+        tb = best("keel") / best("pysph")
+        print("%-7d %-18s %-18s x%.2f (x%.2f)" % (t, "%.2f" % ps, "%.2f (%.2f)" % (tt, tb), 1 / tt, 1 / tb))
     if len(threads) > 1:
         t0, t1 = threads[0], threads[-1]
         print("\nthread scaling %d -> %d: keel x%.2f, PySPH x%.2f" % (t0, t1,
