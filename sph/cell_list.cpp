@@ -29,7 +29,9 @@ template <class T>
 void CellList::permute(std::vector<T>& v, std::vector<T>& scratch) const {
   if (v.empty()) return;
   scratch.resize(v.size());
-  for (std::size_t k = 0; k < order_.size(); ++k) scratch[k] = v[order_[k]];
+  const std::size_t n = order_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order_[k]];
   v.swap(scratch);
 }
 
