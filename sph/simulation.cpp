@@ -113,27 +113,38 @@ void Simulation::step() {
   lap(times_.checks);
 }
 
-void Simulation::check_health() const {
+// What is wrong with particle i, or nullptr.
+const char* Simulation::failure_of(std::size_t i) const {
   const double lo = scene_.density_min_ratio * scene_.rho0, hi = scene_.density_max_ratio * scene_.rho0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    const char* what = nullptr;
-    const bool finite = std::isfinite(p_.x[i]) && std::isfinite(p_.z[i]) && std::isfinite(p_.vx[i]) &&
-                        std::isfinite(p_.vz[i]) && std::isfinite(p_.rho[i]);
-    const auto kind = static_cast<Kind>(p_.kind[i]);
-    const bool fluid = kind == Kind::fluid;
-    const bool outside = p_.x[i] < scene_.domain_min[0] || p_.x[i] > scene_.domain_max[0] ||
-                         p_.z[i] < scene_.domain_min[1] || p_.z[i] > scene_.domain_max[1];
-    if (!finite) what = "non-finite state (NaN or Inf)";
-    else if (fluid && (p_.rho[i] < lo || p_.rho[i] > hi)) what = "density outside the failure band";
-    else if (fluid && outside) what = "fluid particle left the domain";
-    else if (kind == Kind::body && outside) what = "body particle left the domain";
-    if (!what) continue;
-    std::ostringstream m;
-    m << what << ": particle id " << p_.id[i] << " at (" << p_.x[i] << ", " << p_.z[i] << "), velocity ("
-      << p_.vx[i] << ", " << p_.vz[i] << "), density " << p_.rho[i] << " (band " << lo << " to " << hi
-      << "), at t = " << time_ << " s, step " << steps_ << ", dt = " << dt_ << " s";
-    throw NumericalFailure(m.str());
-  }
+  const bool finite = std::isfinite(p_.x[i]) && std::isfinite(p_.z[i]) && std::isfinite(p_.vx[i]) &&
+                      std::isfinite(p_.vz[i]) && std::isfinite(p_.rho[i]);
+  const auto kind = static_cast<Kind>(p_.kind[i]);
+  const bool fluid = kind == Kind::fluid;
+  const bool outside = p_.x[i] < scene_.domain_min[0] || p_.x[i] > scene_.domain_max[0] ||
+                       p_.z[i] < scene_.domain_min[1] || p_.z[i] > scene_.domain_max[1];
+  if (!finite) return "non-finite state (NaN or Inf)";
+  if (fluid && (p_.rho[i] < lo || p_.rho[i] > hi)) return "density outside the failure band";
+  if (fluid && outside) return "fluid particle left the domain";
+  if (kind == Kind::body && outside) return "body particle left the domain";
+  return nullptr;
+}
+
+void Simulation::check_health() const {
+  // the first failing particle in storage order, found in parallel, so the report is the same
+  // whatever the thread count
+  const std::size_t n = p_.size();
+  std::size_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i)
+    if (i < first && failure_of(i)) first = i;
+  if (first == n) return;
+  const std::size_t i = first;
+  const double lo = scene_.density_min_ratio * scene_.rho0, hi = scene_.density_max_ratio * scene_.rho0;
+  std::ostringstream m;
+  m << failure_of(i) << ": particle id " << p_.id[i] << " at (" << p_.x[i] << ", " << p_.z[i] << "), velocity ("
+    << p_.vx[i] << ", " << p_.vz[i] << "), density " << p_.rho[i] << " (band " << lo << " to " << hi
+    << "), at t = " << time_ << " s, step " << steps_ << ", dt = " << dt_ << " s";
+  throw NumericalFailure(m.str());
 }
 
 EnergyBudget Simulation::energy() const {

@@ -55,6 +55,7 @@ class Simulation {
  private:
   void evaluate();  // EOS, wall pressure, interaction → rates
   double choose_dt() const;
+  const char* failure_of(std::size_t i) const;
   void check_health() const;
 
   Scene scene_;
