@@ -40,10 +40,9 @@ void CellList::sort(Particles& p) {
   cell_idx_.resize(n);
   order_.resize(n);
   std::fill(count_.begin(), count_.end(), 0u);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_idx_[i] = locate(p.x[i], p.z[i]);
-    ++count_[cell_idx_[i]];
-  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) cell_idx_[i] = locate(p.x[i], p.z[i]);
+  for (std::size_t i = 0; i < n; ++i) ++count_[cell_idx_[i]];
   start_[0] = 0;
   for (std::size_t c = 0; c < count_.size(); ++c) start_[c + 1] = start_[c] + count_[c];
   // stable scatter: count_ becomes the write cursor of each cell
