@@ -73,6 +73,7 @@ struct BulletWorld::Impl {
   };
   std::vector<Load> load;  // per body: held over the whole step, every Bullet step
   std::vector<std::optional<Pose>> goal;  // per body: an imposed pose for the end of the step
+  std::vector<Pose> start;                // per body: the pose at the start of the step
 
   ~Impl() {
     for (auto& b : bodies) world.removeRigidBody(b.get());

@@ -137,6 +137,7 @@ int BulletWorld::add(const BodyShape& shape, const std::string& motion, double m
   impl_->angle.push_back(start.angle);
   impl_->load.emplace_back();
   impl_->goal.emplace_back();
+  impl_->start.emplace_back();
   return static_cast<int>(impl_->bodies.size()) - 1;
 }
 
@@ -146,12 +147,11 @@ void BulletWorld::set_pose(int k, double x, double z, double angle) { impl_->goa
 
 void BulletWorld::step(double dt) {
   Impl& w = *impl_;
-  std::vector<Impl::Pose> from(w.bodies.size());
   for (std::size_t k = 0; k < w.bodies.size(); ++k) {
     const BodyState s = state(static_cast<int>(k));
-    from[k] = {s.x, s.z, s.angle};
+    w.start[k] = {s.x, s.z, s.angle};
   }
-  for (int i = 1; i <= w.substeps; ++i) bullet_step(w, dt / w.substeps, static_cast<double>(i) / w.substeps, from);
+  for (int i = 1; i <= w.substeps; ++i) bullet_step(w, dt / w.substeps, static_cast<double>(i) / w.substeps, w.start);
   for (auto& g : w.goal) g.reset();
   if (w.world.after_steps) w.world.after_steps();
 }
