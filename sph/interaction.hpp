@@ -78,9 +78,14 @@ class FusedInteraction final : public InteractionPass {
   // Solid–solid pairs carry no term; density diffusion acts between fluid particles only.
   double pairs(std::uint32_t i, std::uint32_t jb, std::uint32_t je) {
     const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
-    const double *x = x_, *z = z_, *vx = vx_, *vz = vz_, *rho = rho_, *m = m_;
-    const double *u = u_.data(), *w = w_.data(), *iw = iw_.data(), *c = c_.data(), *vol = vol_.data();
-    const double* fluid = fluid_.data();
+    // local copies: the stores to ax, az, dr could otherwise alias the effects' parameters
+    const Kernel kernel = kernel_;
+    const Viscosity visc = visc_;
+    const Diffusion diff = diff_;
+    const double *__restrict x = x_, *__restrict z = z_, *__restrict vx = vx_, *__restrict vz = vz_;
+    const double *__restrict rho = rho_, *__restrict m = m_;
+    const double *__restrict u = u_.data(), *__restrict w = w_.data(), *__restrict iw = iw_.data();
+    const double *__restrict c = c_.data(), *__restrict vol = vol_.data(), *__restrict fluid = fluid_.data();
     double* __restrict ax = ax_.data();
     double* __restrict az = az_.data();
     double* __restrict dr = drho_.data();
@@ -91,17 +96,19 @@ class FusedInteraction final : public InteractionPass {
     for (std::size_t j = jb; j < je; ++j) {
       const double rx = xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
       if (r2 >= r2max || r2 < 1e-24 || fi + fluid[j] == 0) continue;
-      const double f = kernel_.f(std::sqrt(r2));
+      const double f = kernel.f(std::sqrt(r2));
       const double vr = (vxi - vx[j]) * rx + (vzi - vz[j]) * rz;
-      const double pair = (ui * w[j] + wi * u[j] + visc_.pi(vr, r2, rhoi, rho[j], ci, c[j])) * f;
+      const double pair = (ui * w[j] + wi * u[j] + visc.pi(vr, r2, rhoi, rho[j], ci, c[j])) * f;
       sax -= m[j] * pair * rx;
       saz -= m[j] * pair * rz;
       ax[j] += mi * pair * rx;
       az[j] += mi * pair * rz;
       const double both = fi * fluid[j], gr = gx * rx + gz * rz;
-      sdr += m[j] * w[j] * iwi * vr * f + both * diff_.rate(rhoi, rho[j], f, vol[j], gr);
-      dr[j] += mi * wi * iw[j] * vr * f + both * diff_.rate(rho[j], rhoi, f, voli, -gr);
-      mu = std::max(mu, std::abs(h * vr / (r2 + eta2)));
+      sdr += m[j] * w[j] * iwi * vr * f + both * diff.rate(rhoi, rho[j], f, vol[j], gr);
+      dr[j] += mi * wi * iw[j] * vr * f + both * diff.rate(rho[j], rhoi, f, voli, -gr);
+      // max μ without a division per pair: divide only when this pair raises it
+      const double hvr = std::abs(h * vr), d = r2 + eta2;
+      if (hvr > mu * d) mu = hvr / d;
     }
     ax_[i] += sax, az_[i] += saz, drho_[i] += sdr;
     return mu;

@@ -9,8 +9,9 @@ namespace keel {
 
 // Wendland (1995) C2, 2D normalisation 7/(4π h²), support 2h.
 struct WendlandC2 {
-  double h, a, inv_h;
-  explicit WendlandC2(double h_) : h(h_), a(7.0 / (4.0 * std::numbers::pi * h_ * h_)), inv_h(1.0 / h_) {}
+  double h, a, inv_h, fa;  // fa = -5 a / h², the constant of F
+  explicit WendlandC2(double h_)
+      : h(h_), a(7.0 / (4.0 * std::numbers::pi * h_ * h_)), inv_h(1.0 / h_), fa(-5.0 * a * inv_h * inv_h) {}
   double support() const { return 2.0 * h; }
   double w(double r) const {
     const double q = r * inv_h;
@@ -18,12 +19,13 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return a * t * t * t * t * (2.0 * q + 1.0);
   }
-  // dW/dr = -5 a q (1 - q/2)^3 / h, so F = dW/dr / r = -5 a (1 - q/2)^3 / h²
+  // dW/dr = -5 a q (1 - q/2)^3 / h, so F = dW/dr / r = -5 a (1 - q/2)^3 / h². Written as a
+  // two-level product: it sits on the pair loop's critical path, after the square root.
   double f(double r) const {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    return -5.0 * a * t * t * t * inv_h * inv_h;
+    return (fa * t) * (t * t);
   }
 };
 
