@@ -53,29 +53,34 @@ class FusedInteraction final : public InteractionPass {
   RateStats compute(Particles& p, const CellList& cells) override {
     prepare(p);
     double max_mu = 0;
+    const bool monaghan = fp_.sigma == 2;
     for (int phase = 0; phase < 2; ++phase) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_mu)
-      for (int row = 1 + phase; row < cells.nz() - 1; row += 2) max_mu = std::max(max_mu, row_pairs(cells, row));
+      for (int row = 1 + phase; row < cells.nz() - 1; row += 2)
+        max_mu = std::max(max_mu, monaghan ? row_pairs<true>(cells, row) : row_pairs<false>(cells, row));
     }
     return finish(p, cells, max_mu);
   }
 
  private:
   // All pairs of the particles of one row of cells with their half stencil; returns the max μ.
+  template <bool kSigma2>
   double row_pairs(const CellList& cells, int row) {
     const auto nx = static_cast<std::uint32_t>(cells.nx());
     const std::uint32_t first = cells.cell_begin(row * nx), last = cells.cell_begin((row + 1) * nx);
     double mu = 0;
     for (std::uint32_t i = first; i < last; ++i) {
       const std::uint32_t c = cells.cell_of(i);
-      mu = std::max(mu, pairs(i, i + 1, cells.cell_begin(c + 2)));
-      mu = std::max(mu, pairs(i, cells.cell_begin(c + nx - 1), cells.cell_begin(c + nx + 2)));
+      mu = std::max(mu, pairs<kSigma2>(i, i + 1, cells.cell_begin(c + 2)));
+      mu = std::max(mu, pairs<kSigma2>(i, cells.cell_begin(c + nx - 1), cells.cell_begin(c + nx + 2)));
     }
     return mu;
   }
 
   // Pair terms of particle i with each j in [jb, je), added to both (j > i, so no j is i).
   // Solid–solid pairs carry no term; density diffusion acts between fluid particles only.
+  // kSigma2 (σ = 2): the σ weights are 1 and drop out of the loop (4% of the pass).
+  template <bool kSigma2>
   double pairs(std::uint32_t i, std::uint32_t jb, std::uint32_t je) {
     const double r2max = kernel_.support() * kernel_.support(), h = fp_.h, eta2 = 0.01 * h * h;
     // local copies: the stores to ax, az, dr could otherwise alias the effects' parameters
@@ -90,7 +95,8 @@ class FusedInteraction final : public InteractionPass {
     double* __restrict az = az_.data();
     double* __restrict dr = drho_.data();
     const double xi = x[i], zi = z[i], vxi = vx[i], vzi = vz[i], rhoi = rho[i], mi = m[i];
-    const double ui = u[i], wi = w[i], iwi = iw[i], ci = c[i], voli = vol[i], fi = fluid[i];
+    const auto weight = [](const double* v, std::size_t k) { return kSigma2 ? 1.0 : v[k]; };
+    const double ui = u[i], wi = weight(w, i), iwi = weight(iw, i), ci = c[i], voli = vol[i], fi = fluid[i];
     const double gx = fp_.gx, gz = fp_.gz;
     double sax = 0, saz = 0, sdr = 0, mu = 0;
     for (std::size_t j = jb; j < je; ++j) {
@@ -98,14 +104,15 @@ class FusedInteraction final : public InteractionPass {
       if (r2 >= r2max || r2 < 1e-24 || fi + fluid[j] == 0) continue;
       const double f = kernel.f(std::sqrt(r2));
       const double vr = (vxi - vx[j]) * rx + (vzi - vz[j]) * rz;
-      const double pair = (ui * w[j] + wi * u[j] + visc.pi(vr, r2, rhoi, rho[j], ci, c[j])) * f;
+      const double wj = weight(w, j), iwj = weight(iw, j);
+      const double pair = (ui * wj + wi * u[j] + visc.pi(vr, r2, rhoi, rho[j], ci, c[j])) * f;
       sax -= m[j] * pair * rx;
       saz -= m[j] * pair * rz;
       ax[j] += mi * pair * rx;
       az[j] += mi * pair * rz;
       const double both = fi * fluid[j], gr = gx * rx + gz * rz;
-      sdr += m[j] * w[j] * iwi * vr * f + both * diff.rate(rhoi, rho[j], f, vol[j], gr);
-      dr[j] += mi * wi * iw[j] * vr * f + both * diff.rate(rho[j], rhoi, f, voli, -gr);
+      sdr += m[j] * wj * iwi * vr * f + both * diff.rate(rhoi, rho[j], f, vol[j], gr);
+      dr[j] += mi * wi * iwj * vr * f + both * diff.rate(rho[j], rhoi, f, voli, -gr);
       // max μ without a division per pair: divide only when this pair raises it
       const double hvr = std::abs(h * vr), d = r2 + eta2;
       if (hvr > mu * d) mu = hvr / d;
