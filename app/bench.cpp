@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/run.hpp"
 #include "default_scene.hpp"
 #include "scene/scene_loader.hpp"
 #include "sph/simulation.hpp"
@@ -22,10 +23,13 @@ long peak_rss_bytes() {
   return u.ru_maxrss * 1024L;  // Linux reports kilobytes
 }
 
-// The built-in dam break with dx set for ~n fluid particles in its a × 2a column.
-Scene bench_scene(long n) {
+// The built-in dam break with dx set for ~n fluid particles in its a × 2a column, then the
+// user's overrides.
+Scene bench_scene(long n, const std::vector<std::string>& sets) {
   const double a = 0.05715, dx = a * std::sqrt(2.0 / static_cast<double>(n));
-  return load_scene_text(default_scene_text, "<built-in dam_break.toml>", {"particles.dx=" + std::to_string(dx)});
+  std::vector<std::string> all{"particles.dx=" + std::to_string(dx)};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return load_scene_text(default_scene_text, "<built-in dam_break.toml>", all);
 }
 
 }  // namespace
@@ -33,7 +37,13 @@ Scene bench_scene(long n) {
 int bench(const BenchOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const long before = peak_rss_bytes();
-  Simulation sim(bench_scene(opt.particles));
+  Scene scene;
+  try {
+    scene = bench_scene(opt.particles, opt.sets);
+  } catch (const SceneError& e) {
+    return report_bad_input(e);
+  }
+  Simulation sim(scene);
   const auto n = static_cast<long>(sim.particles().size());
   const long steps = opt.steps > 0 ? opt.steps : std::max(20L, 20000000L / n);
   sim.step();  // first touch of every array, outside the timing

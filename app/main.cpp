@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   bench->add_option("--particles,-n", bopt.particles, "Fluid particles (default 40000)")->check(CLI::Range(100L, 100000000L));
   bench->add_option("--threads,-t", bopt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   bench->add_option("--steps", bopt.steps, "Steps to time (default: about 2e7 particle-steps)")->check(CLI::PositiveNumber);
+  bench->add_option("--set,-s", bopt.sets, "Override a key of the dam break scene: KEY=VALUE")->take_all();
   keel::BatchOptions batch_opt;
   auto* batch = app.add_subcommand(
       "batch", "Run a sweep of --set variations of a scene (docs/batch.md); under mpirun the ranks share the runs");

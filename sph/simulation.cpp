@@ -60,6 +60,7 @@ Simulation::Simulation(const Scene& scene, std::unique_ptr<StepHook> bodies)
     wall_pass_ = build_wall_pass(scene_, fp_, vol);
   }
   p_.allocate_work();
+  integrator_->attach(p_);
   if (bodies_) bodies_->attach(p_, static_cast<std::size_t>(fp_.body_force));
   for (std::size_t i = 0; i < p_.size(); ++i) p_.p[i] = fp_.eos.pressure(p_.rho[i]);
   cells_.sort(p_);
@@ -99,10 +100,12 @@ void Simulation::step() {
   evaluate();
   dt_ = choose_dt();
   lap(times_.rates);
-  integrator_->predict(p_, dt_);
-  lap(times_.integrate);
-  evaluate();
-  lap(times_.rates);
+  if (integrator_->evaluations() == 2) {
+    integrator_->predict(p_, dt_);
+    lap(times_.integrate);
+    evaluate();
+    lap(times_.rates);
+  }
   integrator_->correct(p_, dt_);
   lap(times_.integrate);
   if (bodies_) bodies_->end_of_step(p_, time_, dt_);

@@ -64,6 +64,18 @@ TEST(Cli, UnknownOverrideKey) {
   EXPECT_NE(r.err.find("particles.size"), std::string::npos) << r.err;
 }
 
+// keel bench takes scene overrides: a good one shows in the timing run, a bad key is refused.
+TEST(Cli, BenchWithOverrides) {
+  const fs::path dir = scratch("bench");
+  const Result ok = run_keel("bench -n 500 --steps 3 -t 1 --set 'time.integrator=\"verlet\"'", dir);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const std::string out = slurp(dir / "stdout");
+  EXPECT_NE(out.find("\"particle_steps_per_second\""), std::string::npos) << out;
+  const Result bad = run_keel("bench -n 500 --steps 3 --set time.integrater=1", dir);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("time.integrater"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, BlowUpEndsWithStatus3AndReadableOutput) {
   const fs::path dir = scratch("blowup"), out = dir / "out";
   const Result r = run_keel("run --out " + out.string() + " --set particles.dx=0.0057 --set time.dt=0.002", dir);

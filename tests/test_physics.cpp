@@ -29,10 +29,26 @@ TEST_P(Hydrostatic, StaysAtRestWithHydrostaticBottomPressure) {
 
 INSTANTIATE_TEST_SUITE_P(WallTreatments, Hydrostatic, ::testing::Values("dynamic", "adami"));
 
+// The one-evaluation Verlet integrator on the same tank and tolerances (dynamic walls).
+TEST(Hydrostatic, VerletStaysAtRestWithHydrostaticBottomPressure) {
+  const Scene s = load_case("hydrostatic.toml", {"time.integrator=\"verlet\""});
+  Simulation sim(s);
+  run_to(sim, 1.0, [](const Simulation&) {});
+  const double H = 0.5, g = 9.81;
+  const auto& p = sim.particles();
+  double vmax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) vmax = std::max(vmax, std::hypot(p.vx[i], p.vz[i]));
+  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));
+  const auto probes = build_probes(s);
+  EXPECT_NEAR(probes->pressure_at(p, sim.cells(), 0.25, 0.0, true) / (s.rho0 * g * H), 1.0, 0.02);
+}
+
 // Front Z = x/a against T = t sqrt(2g/a), a = 57.15 mm, at a/dx = 20.
-std::vector<double> dam_break_errors(const std::string& reference_file) {
+std::vector<double> dam_break_errors(const std::string& reference_file, const std::string& integrator = "symplectic") {
   const double a = 0.05715, g = 9.81, tscale = std::sqrt(2 * g / a);
-  const Scene s = load_case("dam_break.toml", {"particles.dx=0.0028575", "case.t_end=0.15"});
+  const Scene s = load_case("dam_break.toml",
+                            {"particles.dx=0.0028575", "case.t_end=0.15", "time.integrator=\"" + integrator + "\""});
   Simulation sim(s);
   const auto probes = build_probes(s);
   std::vector<double> T{0}, Z{1}, values;
@@ -56,6 +72,12 @@ double max_abs(const std::vector<double>& v) {
 // Numerical cross-check: the Koshizuka & Oka (1996) MPS solution of the same n² = 2 collapse.
 TEST(DamBreak, FrontMatchesMpsSolutionWithin6Percent) {
   const auto err = dam_break_errors("koshizuka_oka_1996_front_mps_numerical_pysph.csv");
+  ASSERT_GE(err.size(), 10u);
+  EXPECT_LT(max_abs(err), 0.06);
+}
+
+TEST(DamBreak, VerletFrontMatchesMpsSolutionWithin6Percent) {
+  const auto err = dam_break_errors("koshizuka_oka_1996_front_mps_numerical_pysph.csv", "verlet");
   ASSERT_GE(err.size(), 10u);
   EXPECT_LT(max_abs(err), 0.06);
 }

@@ -71,6 +71,7 @@ const std::vector<EffectInfo>& registered_effects() {
       {"boundary", "adami", "generalised wall boundary, Adami, Hu & Adams 2012"},
       {"integrator", "symplectic", "symplectic position-velocity Verlet (DualSPHysics)"},
       {"integrator", "predictor_corrector", "predictor-corrector (SPHYSICS)"},
+      {"integrator", "verlet", "leapfrog Verlet, one rate evaluation per step (Monaghan 1989, DualSPHysics)"},
   };
   return effects;
 }

@@ -43,7 +43,7 @@ void Integrator::correct_walls(Particles& p, double dt) const {
     if (!is_fluid(p, i)) p.rho[i] = std::max(rho0_, p.rho0[i] + dt * p.drho[i]);
 }
 
-void SymplecticVerlet::correct(Particles& p, double dt) const {
+void SymplecticVerlet::correct(Particles& p, double dt) {
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -58,7 +58,7 @@ void SymplecticVerlet::correct(Particles& p, double dt) const {
   correct_walls(p, dt);
 }
 
-void PredictorCorrector::correct(Particles& p, double dt) const {
+void PredictorCorrector::correct(Particles& p, double dt) {
   const double h = 0.5 * dt;
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
@@ -77,7 +77,8 @@ void PredictorCorrector::correct(Particles& p, double dt) const {
 std::unique_ptr<Integrator> build_integrator(const std::string& name, double rho0, bool walls_evolve) {
   if (name == "symplectic") return std::make_unique<SymplecticVerlet>(rho0, walls_evolve);
   if (name == "predictor_corrector") return std::make_unique<PredictorCorrector>(rho0, walls_evolve);
-  throw SceneError("unknown integrator \"" + name + "\"; known: symplectic, predictor_corrector");
+  if (name == "verlet") return std::make_unique<LeapfrogVerlet>(rho0, walls_evolve);
+  throw SceneError("unknown integrator \"" + name + "\"; known: symplectic, predictor_corrector, verlet");
 }
 
 }  // namespace keel

@@ -1,7 +1,8 @@
-// Time integrators: both take two rate evaluations per step. predict() moves the saved state n
-// to n+½ with the rates at n; correct() moves it to n+1 with the rates at n+½. Fluid particles
-// move; dynamic wall particles only integrate density, floored at ρ0 so a wall never pulls
-// fluid (Crespo et al. 2007, as DualSPHysics).
+// Time integrators. The two-stage ones take two rate evaluations per step: predict() moves the
+// saved state n to n+½ with the rates at n; correct() moves it to n+1 with the rates at n+½.
+// The one-stage Verlet takes one: correct() moves the state n to n+1 with the rates at n.
+// Fluid particles move; dynamic wall particles only integrate density, floored at ρ0 so a wall
+// never pulls fluid (Crespo et al. 2007, as DualSPHysics).
 #pragma once
 #include <memory>
 #include <string>
@@ -14,9 +15,13 @@ class Integrator {
  public:
   Integrator(double rho0, bool walls_evolve) : rho0_(rho0), walls_evolve_(walls_evolve) {}
   virtual ~Integrator() = default;
-  void save(Particles& p) const;
+  // rate evaluations per step: 2 (predict, then correct) or 1 (correct only)
+  virtual int evaluations() const { return 2; }
+  // once, when the particles exist: fields the integrator keeps across steps
+  virtual void attach(Particles&) {}
+  virtual void save(Particles& p) const;
   void predict(Particles& p, double dt) const;
-  virtual void correct(Particles& p, double dt) const = 0;
+  virtual void correct(Particles& p, double dt) = 0;
 
  protected:
   // density update of dynamic wall particles (fluid density is the integrator's own)
@@ -30,14 +35,32 @@ class Integrator {
 class SymplecticVerlet final : public Integrator {
  public:
   using Integrator::Integrator;
-  void correct(Particles& p, double dt) const override;
+  void correct(Particles& p, double dt) override;
 };
 
 // Predictor–corrector of SPHYSICS (Monaghan 1989): corrected half step, then extrapolated.
 class PredictorCorrector final : public Integrator {
  public:
   using Integrator::Integrator;
-  void correct(Particles& p, double dt) const override;
+  void correct(Particles& p, double dt) override;
+};
+
+// Leapfrog Verlet with one rate evaluation per step (Monaghan 1989 as in DualSPHysics): x gets
+// dt v + ½ dt² a, v and ρ step from n−1 over 2 dt; every `euler_every` steps (and the first) an
+// Euler step from n decouples the two leapfrog chains. sph/integrators/verlet.cpp.
+class LeapfrogVerlet final : public Integrator {
+ public:
+  LeapfrogVerlet(double rho0, bool walls_evolve, int euler_every = 40)
+      : Integrator(rho0, walls_evolve), euler_every_(euler_every) {}
+  int evaluations() const override { return 1; }
+  void attach(Particles& p) override;
+  void save(Particles&) const override {}  // the state n−1 is kept in its own fields
+  void correct(Particles& p, double dt) override;
+
+ private:
+  int euler_every_;
+  long steps_ = 0;
+  std::size_t prev_ = 0;  // first of the fields vx, vz, ρ at n−1
 };
 
 std::unique_ptr<Integrator> build_integrator(const std::string& name, double rho0, bool walls_evolve);
