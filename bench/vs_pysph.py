@@ -6,8 +6,9 @@ Runs keel on bench/pysph_dam_break.toml and PySPH's own example pysph.examples.d
 count, `--repeats` times (keel and PySPH back to back, alternating which goes first), and
 prints the medians: particle-steps per second (all particles, fluid + wall, as each code counts
 them) and the wall time to simulate --tf seconds (time to solution: the fair figure, since the
-two take different steps and keel makes two rate evaluations per step, PySPH's PEC one), with
-the ratios keel/PySPH. PySPH's Cython compile (cached in ~/.pysph) and both codes' set-up are
+two take different steps and keel's default symplectic scheme makes two rate evaluations per
+step, PySPH's PEC one), with the ratios keel/PySPH. keel runs with each of --integrators
+(default: symplectic, and verlet, which makes one evaluation per step like PySPH's PEC). PySPH's Cython compile (cached in ~/.pysph) and both codes' set-up are
 outside the timings; a short PySPH warm-up run comes first.
 
     /usr/bin/python3 bench/vs_pysph.py                          # dx = 1/70 m, 1 and 2 threads, 3 repeats
@@ -43,10 +44,10 @@ def keel_geometry(dx):
     ]
 
 
-def run_keel(keel, dx, tf, threads, out):
+def run_keel(keel, dx, tf, threads, out, integrator):
     shutil.rmtree(out, ignore_errors=True)
     cmd = [keel, "run", SCENE, "--out", out, "--threads", str(threads), "--no-progress",
-           "--set", "case.t_end=%r" % tf]
+           "--set", "case.t_end=%r" % tf, "--set", 'time.integrator="%s"' % integrator]
     for s in keel_geometry(dx):
         cmd += ["--set", s]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -64,9 +65,13 @@ def run_keel(keel, dx, tf, threads, out):
     except ImportError:
         pass
     p = r["particles"]
-    return {"code": "keel", "threads": threads, "n_fluid": p["fluid"], "n_wall": p["wall"],
+    return {"code": keel_code(integrator), "threads": threads, "n_fluid": p["fluid"], "n_wall": p["wall"],
             "steps": r["steps"], "t_simulated": r["t_simulated"], "wall_seconds": r["wall_seconds"],
-            "passes": 2, "fluid_x_max": x_max}
+            "passes": 1 if integrator == "verlet" else 2, "fluid_x_max": x_max}
+
+
+def keel_code(integrator):
+    return "keel" if integrator == "symplectic" else "keel-" + integrator
 
 
 def run_pysph(dx, tf, threads, out):
@@ -128,9 +133,13 @@ def main():
     ap.add_argument("--wait-idle", type=float, default=0, metavar="S",
                     help="before each run, wait up to S seconds for the other processes to leave the cores")
     ap.add_argument("--keel", default=os.path.join(ROOT, "build", "keel"))
+    ap.add_argument("--integrators", default="symplectic,verlet",
+                    help="keel's integrators to run, comma-separated (symplectic: 2 rate evaluations per step, verlet: 1)")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "vs_pysph"))
     args = ap.parse_args()
     threads = [int(t) for t in args.threads.split(",")]
+    integrators = args.integrators.split(",")
+    codes = [keel_code(i) for i in integrators] + ["pysph"]
     os.makedirs(args.out, exist_ok=True)
     say = lambda *a: print(*a, file=sys.stderr, flush=True)
 
@@ -142,20 +151,23 @@ def main():
     start = time.time()
     for rep in range(args.repeats):
         for t in threads:
-            order = ["keel", "pysph"] if rep % 2 == 0 else ["pysph", "keel"]
+            order = integrators + ["pysph"]
+            if rep % 2:
+                order.reverse()
             for code in order:
-                out = os.path.join(args.out, "%s_t%d" % (code, t))
+                name = "pysph" if code == "pysph" else keel_code(code)
+                out = os.path.join(args.out, "%s_t%d" % (name, t))
                 if args.wait_idle > 0:
                     wait_idle(args.wait_idle, say)
                 j0, c0 = cpu_jiffies(), children_cpu()
-                r = (run_keel(args.keel, args.dx, args.tf, t, out) if code == "keel"
-                     else run_pysph(args.dx, args.tf, t, out))
+                r = (run_pysph(args.dx, args.tf, t, out) if code == "pysph"
+                     else run_keel(args.keel, args.dx, args.tf, t, out, code))
                 r = rates(r)
                 r["repeat"] = rep
                 r["others_share"] = others_share(j0, cpu_jiffies(), c0, children_cpu())
                 runs.append(r)
-                say("  %-5s %d thread(s), repeat %d: %5d steps, %7.2f s, %.3f M particle-steps/s;"
-                    " others used %.0f%% of the cores" % (code, t, rep + 1, r["steps"], r["wall_seconds"],
+                say("  %-12s %d thread(s), repeat %d: %5d steps, %7.2f s, %.3f M particle-steps/s;"
+                    " others used %.0f%% of the cores" % (name, t, rep + 1, r["steps"], r["wall_seconds"],
                                                          r["particle_steps_per_second"] / 1e6,
                                                          100 * r["others_share"]))
     with open(os.path.join(args.out, "results.json"), "w") as f:
@@ -164,38 +176,38 @@ def main():
     def med(code, t, key):
         return statistics.median(r[key] for r in runs if r["code"] == code and r["threads"] == t)
 
-    first = {c: next(r for r in runs if r["code"] == c) for c in ("keel", "pysph")}
-    if first["keel"]["n_fluid"] != first["pysph"]["n_fluid"]:
+    first = {c: next(r for r in runs if r["code"] == c) for c in codes}
+    if any(first[c]["n_fluid"] != first["pysph"]["n_fluid"] for c in codes):
         say("warning: fluid particle counts differ")
     print("\nPySPH dam_break_2d geometry, dx = %.5g m, %g s simulated, median of %d run(s); %.0f s in all;"
           " 1-min load average %.2f before, %.2f after\n'others': share of the cores other processes used"
           " during the runs (min-max); they slow OpenMP runs most"
           % (args.dx, args.tf, args.repeats, time.time() - start, load0, os.getloadavg()[0]))
-    print("%-6s %-7s %-7s %-7s %-6s %-6s %-8s %-8s %-11s %-11s %-8s %s" % ("code", "threads", "fluid", "total",
+    print("%-12s %-7s %-7s %-7s %-6s %-6s %-8s %-8s %-11s %-11s %-8s %s" % ("code", "threads", "fluid", "total",
           "steps", "evals", "wall s", "best s", "Mp-steps/s", "Mp-evals/s", "front x", "others"))
     for t in threads:
-        for c in ("keel", "pysph"):
+        for c in codes:
             r = first[c]
             ps = med(c, t, "particle_steps_per_second")
             mine = [q for q in runs if q["code"] == c and q["threads"] == t]
-            print("%-6s %-7d %-7d %-7d %-6d %-6d %-8.2f %-8.2f %-11.3f %-11.3f %-8.3f %.0f-%.0f%%" % (
+            print("%-12s %-7d %-7d %-7d %-6d %-6d %-8.2f %-8.2f %-11.3f %-11.3f %-8.3f %.0f-%.0f%%" % (
                 c, t, r["n_fluid"], r["n_fluid"] + r["n_wall"], med(c, t, "steps"), r["passes"],
                 med(c, t, "wall_seconds"), min(q["wall_seconds"] for q in mine), ps / 1e6,
                 ps * r["passes"] / 1e6, med(c, t, "fluid_x_max"),
                 100 * min(q["others_share"] for q in mine), 100 * max(q["others_share"] for q in mine)))
     print("\nratios keel/PySPH (medians; in brackets, of the best runs):")
-    print("%-7s %-18s %-18s %s" % ("threads", "particle-steps/s", "time to solution", "keel speed-up"))
-    for t in threads:
-        best = lambda c: min(q["wall_seconds"] for q in runs if q["code"] == c and q["threads"] == t)
-        ps = med("keel", t, "particle_steps_per_second") / med("pysph", t, "particle_steps_per_second")
-        tt = med("keel", t, "wall_seconds") / med("pysph", t, "wall_seconds")
-        tb = best("keel") / best("pysph")
-        print("%-7d %-18s %-18s x%.2f (x%.2f)" % (t, "%.2f" % ps, "%.2f (%.2f)" % (tt, tb), 1 / tt, 1 / tb))
+    print("%-12s %-7s %-18s %-18s %s" % ("code", "threads", "particle-steps/s", "time to solution", "keel speed-up"))
+    for k in codes[:-1]:
+        for t in threads:
+            best = lambda c: min(q["wall_seconds"] for q in runs if q["code"] == c and q["threads"] == t)
+            ps = med(k, t, "particle_steps_per_second") / med("pysph", t, "particle_steps_per_second")
+            tt = med(k, t, "wall_seconds") / med("pysph", t, "wall_seconds")
+            tb = best(k) / best("pysph")
+            print("%-12s %-7d %-18s %-18s x%.2f (x%.2f)" % (k, t, "%.2f" % ps, "%.2f (%.2f)" % (tt, tb), 1 / tt, 1 / tb))
     if len(threads) > 1:
         t0, t1 = threads[0], threads[-1]
-        print("\nthread scaling %d -> %d: keel x%.2f, PySPH x%.2f" % (t0, t1,
-              med("keel", t0, "wall_seconds") / med("keel", t1, "wall_seconds"),
-              med("pysph", t0, "wall_seconds") / med("pysph", t1, "wall_seconds")))
+        print("\nthread scaling %d -> %d: %s" % (t0, t1, ", ".join(
+              "%s x%.2f" % (c, med(c, t0, "wall_seconds") / med(c, t1, "wall_seconds")) for c in codes)))
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 // random point sets (with points on cell edges and outside the grid), sort() is a stable
 // permutation that moves every field together, and cell indices are sorted.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -186,6 +187,31 @@ TEST(CellList, CellIndicesSortedAndRangesConsistent) {
     EXPECT_TRUE(z_clamped_low || p.z[i] >= gz - 1e-12) << "z = " << p.z[i];
     EXPECT_TRUE(z_clamped_high || p.z[i] < gz + cl.cell() + 1e-12) << "z = " << p.z[i];
   }
+}
+
+// The sort's parallel parts (cell location, permutations) must give the same stable order on 1,
+// 2 and 3 threads (3: uneven shares), and the list stays reusable when the count changes.
+TEST(CellList, SameOrderOnOneTwoAndThreeThreads) {
+  const int before = omp_get_max_threads();
+  std::vector<std::int64_t> reference;
+  for (int threads : {1, 2, 3, 1}) {
+    SCOPED_TRACE(threads);
+    omp_set_num_threads(threads);
+    Particles p = random_points(kBox, 3001, 41, 1.0);
+    CellList cl = make_list(kBox);
+    cl.sort(p);
+    cl.sort(p);  // sorting sorted particles keeps them in place
+    if (reference.empty()) reference = p.id;
+    EXPECT_EQ(p.id, reference);
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (cl.cell_of(i - 1) == cl.cell_of(i)) {
+        ASSERT_LT(p.id[i - 1], p.id[i]) << "sort not stable";
+      }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(cl.cell_of(i), cl.locate(p.x[i], p.z[i]));
+    expect_neighbours_match(cl, p, kBox.cell);
+  }
+  omp_set_num_threads(before);
 }
 
 TEST(CellList, EmptyAndSingleParticle) {
