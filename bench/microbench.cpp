@@ -1,7 +1,8 @@
 // Google Benchmark microbenchmarks of the step's phases on the default dam break refined to N
 // fluid particles: the cell sort and neighbour rebuild, each interaction pass (the fused pair
 // loop of the default physics; the Adami wall pass when the scene asks for those walls), and one
-// whole step. Items per second = particles per second.
+// whole step with the default symplectic scheme and with the one-evaluation Verlet. Items per
+// second = particles per second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,9 +15,10 @@
 
 namespace {
 
-keel::Scene dam_break(long n) {
+keel::Scene dam_break(long n, const std::string& integrator = "symplectic") {
   const double a = 0.05715, dx = a * std::sqrt(2.0 / static_cast<double>(n));
-  return keel::load_scene_text(keel::default_scene_text, "<built-in>", {"particles.dx=" + std::to_string(dx)});
+  return keel::load_scene_text(keel::default_scene_text, "<built-in>",
+                               {"particles.dx=" + std::to_string(dx), "time.integrator=\"" + integrator + "\""});
 }
 
 void BM_CellSort(benchmark::State& state) {
@@ -50,17 +52,20 @@ void BM_AdamiWallPass(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(p.size()));
 }
 
-void BM_Step(benchmark::State& state) {
-  keel::Simulation sim(dam_break(state.range(0)));
+void step(benchmark::State& state, const std::string& integrator) {
+  keel::Simulation sim(dam_break(state.range(0), integrator));
   sim.step();
   for (auto _ : state) sim.step();
   state.SetItemsProcessed(state.iterations() * static_cast<long>(sim.particles().size()));
 }
+void BM_Step(benchmark::State& state) { step(state, "symplectic"); }
+void BM_StepVerlet(benchmark::State& state) { step(state, "verlet"); }
 
 BENCHMARK(BM_CellSort)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractionPass)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AdamiWallPass)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVerlet)->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -19,6 +19,10 @@
 namespace keel::test {
 namespace {
 
+// The fast wedge, the long rest and the roof impact run with both the default symplectic scheme
+// and the one-evaluation Verlet.
+std::string integrator_key(const std::string& name) { return "time.integrator=\"" + name + "\""; }
+
 bool finite_state(const Particles& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!std::isfinite(p.x[i] + p.z[i] + p.vx[i] + p.vz[i] + p.rho[i])) return false;
@@ -28,13 +32,13 @@ bool finite_state(const Particles& p) {
 // 30° wedge driven into calm water at 15 m/s (the case file's 6.15 m/s × 2.4), c0 = 150 m/s:
 // the run completes and the force over the middle of the entry stays between half von Kármán
 // and twice Wagner.
-TEST(Stability, WedgeEntryAt15MetresPerSecond) {
+void expect_fast_wedge_entry_bounded(const std::string& integrator) {
   const double V = 15, beta = std::numbers::pi / 6, t_chine = 0.5 * std::tan(beta) / (std::numbers::pi * V);
   const Scene s = load_case("wedge_imposed.toml",
                             {"particles.dx=0.01", "fluid.c0=150.0", "bodies.0.velocity=[0.0,-15.0]",
                              "case.t_end=" + std::to_string(t_chine), "walls.0.min=[0.2,0.3]", "walls.0.max=[1.4,1.25]",
                              "fluid_regions.0.min=[0.2,0.3]", "fluid_regions.0.max=[1.4,0.8]",
-                             "domain.min=[0.15,0.25]", "domain.max=[1.45,1.3]"});
+                             "domain.min=[0.15,0.25]", "domain.max=[1.45,1.3]", integrator_key(integrator)});
   const CoupledRun run = build_run(s);
   const double von_karman = s.rho0 * std::numbers::pi * V * V * V / std::pow(std::tan(beta), 2);
   double impulse = 0, t0 = -1;
@@ -49,13 +53,16 @@ TEST(Stability, WedgeEntryAt15MetresPerSecond) {
   EXPECT_LT(mean, 2 * von_karman * std::numbers::pi * std::numbers::pi / 4 * t_mid);
 }
 
+TEST(Stability, WedgeEntryAt15MetresPerSecond) { expect_fast_wedge_entry_bounded("symplectic"); }
+TEST(Stability, WedgeEntryAt15MetresPerSecondVerlet) { expect_fast_wedge_entry_bounded("verlet"); }
+
 // Water at rest for 20 s (H/dx = 10): no spurious current above 1% of √(gH) once the start has
 // settled (2 s), and from then on the total energy (kinetic + potential + compression) drifts by
 // less than 1% of the fluid's potential energy. Measured: the Fourtakas diffusion of the case
 // lifts the centre of mass by ~1.7 mm over the 18 s (+0.7%); Molteni & Colagrossi's, without
 // the hydrostatic correction, sinks it by ~11 mm (−4.7%); without diffusion it holds to 1e-6.
-TEST(Stability, HydrostaticTankFor20s) {
-  const Scene s = load_case("hydrostatic.toml", {"particles.dx=0.05", "case.t_end=20.0"});
+void expect_rest_for_20s(const std::string& integrator) {
+  const Scene s = load_case("hydrostatic.toml", {"particles.dx=0.05", "case.t_end=20.0", integrator_key(integrator)});
   Simulation sim(s);
   const double H = 0.5, g = 9.81;
   auto total = [&] {
@@ -75,11 +82,15 @@ TEST(Stability, HydrostaticTankFor20s) {
   EXPECT_LT(drift, 0.01 * e0);
 }
 
+TEST(Stability, HydrostaticTankFor20s) { expect_rest_for_20s("symplectic"); }
+TEST(Stability, HydrostaticTankFor20sVerlet) { expect_rest_for_20s("verlet"); }
+
 // The Zhou dam break under a roof at 0.65 m: the jet runs up the right wall into the roof. No
 // fluid leaves the domain (the health check would end the run) and no particle is lost.
-TEST(Stability, DamBreakHitsWallAndRoof) {
+void expect_roof_impact_bounded(const std::string& integrator) {
   const Scene s = load_case("dam_break_wall.toml", {"particles.dx=0.04", "case.t_end=3.0", "walls.0.max=[3.22,0.65]",
-                                                    "walls.0.open_top=false", "domain.max=[3.3,0.75]"});
+                                                    "walls.0.open_top=false", "domain.max=[3.3,0.75]",
+                                                    integrator_key(integrator)});
   Simulation sim(s);
   const double m0 = sim.energy().fluid_mass;
   const std::size_t n0 = sim.particles().count(Kind::fluid);
@@ -94,6 +105,9 @@ TEST(Stability, DamBreakHitsWallAndRoof) {
   EXPECT_NEAR(sim.energy().fluid_mass, m0, 1e-12 * m0);  // the same masses, summed in another order
   EXPECT_TRUE(finite_state(sim.particles()));
 }
+
+TEST(Stability, DamBreakHitsWallAndRoof) { expect_roof_impact_bounded("symplectic"); }
+TEST(Stability, DamBreakHitsWallAndRoofVerlet) { expect_roof_impact_bounded("verlet"); }
 
 // A dense cylinder in the bottom-right corner of a tank; a water column released from the left
 // wall slams into it and presses it into the corner. With either contact model it must stay in
