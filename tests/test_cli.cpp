@@ -70,7 +70,7 @@ TEST(Cli, BenchWithOverrides) {
   const Result ok = run_keel("bench -n 500 --steps 3 -t 1 --set 'time.integrator=\"verlet\"'", dir);
   EXPECT_EQ(ok.status, 0) << ok.err;
   const std::string out = slurp(dir / "stdout");
-  EXPECT_NE(out.find("\"particle_steps_per_second\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"integrator\": \"verlet\""), std::string::npos) << out;
   const Result bad = run_keel("bench -n 500 --steps 3 --set time.integrater=1", dir);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("time.integrater"), std::string::npos) << bad.err;
