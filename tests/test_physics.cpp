@@ -10,10 +10,9 @@
 namespace keel::test {
 namespace {
 
-class Hydrostatic : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(Hydrostatic, StaysAtRestWithHydrostaticBottomPressure) {
-  const Scene s = load_case("hydrostatic.toml", {"physics.boundary=\"" + GetParam() + "\""});
+// 1 s at rest: max |v| < 2% √(gH), bottom pressure within 2% of ρ0 g H.
+void expect_hydrostatic_rest(const std::vector<std::string>& sets) {
+  const Scene s = load_case("hydrostatic.toml", sets);
   Simulation sim(s);
   run_to(sim, 1.0, [](const Simulation&) {});
   const double H = 0.5, g = 9.81;
@@ -27,21 +26,17 @@ TEST_P(Hydrostatic, StaysAtRestWithHydrostaticBottomPressure) {
   EXPECT_NEAR(p_bottom / (s.rho0 * g * H), 1.0, 0.02);
 }
 
+class Hydrostatic : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Hydrostatic, StaysAtRestWithHydrostaticBottomPressure) {
+  expect_hydrostatic_rest({"physics.boundary=\"" + GetParam() + "\""});
+}
+
 INSTANTIATE_TEST_SUITE_P(WallTreatments, Hydrostatic, ::testing::Values("dynamic", "adami"));
 
 // The one-evaluation Verlet integrator on the same tank and tolerances (dynamic walls).
 TEST(Hydrostatic, VerletStaysAtRestWithHydrostaticBottomPressure) {
-  const Scene s = load_case("hydrostatic.toml", {"time.integrator=\"verlet\""});
-  Simulation sim(s);
-  run_to(sim, 1.0, [](const Simulation&) {});
-  const double H = 0.5, g = 9.81;
-  const auto& p = sim.particles();
-  double vmax = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) vmax = std::max(vmax, std::hypot(p.vx[i], p.vz[i]));
-  EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));
-  const auto probes = build_probes(s);
-  EXPECT_NEAR(probes->pressure_at(p, sim.cells(), 0.25, 0.0, true) / (s.rho0 * g * H), 1.0, 0.02);
+  expect_hydrostatic_rest({"time.integrator=\"verlet\""});
 }
 
 // Front Z = x/a against T = t sqrt(2g/a), a = 57.15 mm, at a/dx = 20.
