@@ -1,9 +1,11 @@
 // Tests of scene/scene_loader: the dam-break case loads, --set overrides apply, and each class
 // of bad input throws a SceneError naming the file, the key and what was expected.
 #include "scene/scene_loader.hpp"
+#include "scene/sweep_loader.hpp"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -252,6 +254,28 @@ TEST(SceneLoader, MissingFileIsReported) {
 
 TEST(SceneLoader, MalformedTomlReportsLine) {
   expect_mentions(error_of(edited("dx = 0.01", "dx = = 0.01")), {"test.toml:4:", "malformed TOML"});
+}
+
+// Every scene the project ships loads, and so does every run of every shipped sweep (its
+// overrides applied to its scene): a renamed key or effect breaks this, not a user's run.
+TEST(SceneLoader, ShippedScenesAndSweepsAreValid) {
+  namespace fs = std::filesystem;
+  const fs::path cases = fs::path(KEEL_SOURCE_DIR) / "cases";
+  int scenes = 0, runs = 0;
+  for (const auto& e : fs::directory_iterator(cases))
+    if (e.path().extension() == ".toml") {
+      EXPECT_NO_THROW(load_scene_file(e.path().string())) << e.path();
+      ++scenes;
+    }
+  for (const auto& e : fs::directory_iterator(cases / "sweeps")) {
+    const Sweep sweep = load_sweep_file(e.path().string());
+    for (const SweepRun& run : sweep.runs) {
+      EXPECT_NO_THROW(load_scene_file(sweep.scene, run.sets)) << e.path() << ": " << run.name;
+      ++runs;
+    }
+  }
+  EXPECT_GE(scenes, 9);
+  EXPECT_GE(runs, 15);
 }
 
 }  // namespace
