@@ -17,7 +17,7 @@ struct Particles {
   // rates from the interaction pass (drho, like the next five, is not kept in order by the cell
   // sort: each step writes it before reading it)
   std::vector<double> ax, az, drho;
-  // state at the start of the step (integrators)
+  // state at the start of the step (two-stage integrators only; sized by their attach())
   std::vector<double> x0, z0, vx0, vz0, rho0;
   // fields an effect asks for (allocated only when the scene names that effect)
   std::vector<std::vector<double>> fields;
@@ -31,10 +31,10 @@ struct Particles {
     id.push_back(static_cast<std::int64_t>(id.size()));
   }
 
-  // Size the rate and integrator arrays once, before the run (no allocation in a step).
+  // Size the rate arrays once, before the run (no allocation in a step).
   void allocate_work() {
     const std::size_t n = size();
-    for (auto* v : {&ax, &az, &drho, &x0, &z0, &vx0, &vz0, &rho0}) v->assign(n, 0.0);
+    for (auto* v : {&ax, &az, &drho}) v->assign(n, 0.0);
   }
 
   std::size_t add_field() {

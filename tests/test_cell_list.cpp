@@ -153,7 +153,7 @@ TEST(CellList, SortIsPermutationMovingAllFields) {
   // move the particles and sort again: the list must be reusable
   std::mt19937_64 rng(99);
   std::normal_distribution<double> jitter(0.0, kBox.cell);
-  for (std::size_t i = 0; i < p.size(); ++i) { p.x[i] += jitter(rng); p.z[i] += jitter(rng); p.x0[i] = p.x[i]; p.z0[i] = p.z[i]; }
+  for (std::size_t i = 0; i < p.size(); ++i) { p.x[i] += jitter(rng); p.z[i] += jitter(rng); }
   cl.sort(p);
   expect_tags_followed(p, field);
   expect_neighbours_match(cl, p, kBox.cell);

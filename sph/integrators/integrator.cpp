@@ -10,6 +10,10 @@ namespace {
 bool is_fluid(const Particles& p, std::size_t i) { return p.kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
 }  // namespace
 
+void Integrator::attach(Particles& p) {
+  for (auto* v : {&p.x0, &p.z0, &p.vx0, &p.vz0, &p.rho0}) v->assign(p.size(), 0.0);
+}
+
 void Integrator::save(Particles& p) const {
   std::copy(p.x.begin(), p.x.end(), p.x0.begin());
   std::copy(p.z.begin(), p.z.end(), p.z0.begin());

@@ -17,8 +17,9 @@ class Integrator {
   virtual ~Integrator() = default;
   // rate evaluations per step: 2 (predict, then correct) or 1 (correct only)
   virtual int evaluations() const { return 2; }
-  // once, when the particles exist: fields the integrator keeps across steps
-  virtual void attach(Particles&) {}
+  // once, when the particles exist: sizes what the integrator keeps (here the start-of-step
+  // state that predict() and correct() read)
+  virtual void attach(Particles& p);
   virtual void save(Particles& p) const;
   void predict(Particles& p, double dt) const;
   virtual void correct(Particles& p, double dt) = 0;
@@ -53,8 +54,8 @@ class LeapfrogVerlet final : public Integrator {
   LeapfrogVerlet(double rho0, bool walls_evolve, int euler_every = 40)
       : Integrator(rho0, walls_evolve), euler_every_(euler_every) {}
   int evaluations() const override { return 1; }
-  void attach(Particles& p) override;
-  void save(Particles&) const override {}  // the state n−1 is kept in its own fields
+  void attach(Particles& p) override;      // its own fields for the state n−1, not x0 … rho0
+  void save(Particles&) const override {}  // nothing to save: correct() steps from n and n−1
   void correct(Particles& p, double dt) override;
 
  private:
