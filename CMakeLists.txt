@@ -186,6 +186,7 @@ endforeach()
 # run.json), all through the executable. ctest warns about a test none of these match.
 set(KEEL_TESTS_sph "^(CellList|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamBreak|DamBreakWall|Threads|Hydrostatic)\\."
                    "^(ViscousFlow|Periodic|Materials|IntegratedFields|PoiseuilleSeries|CouetteSeries|TaylorGreen)\\."
+                   "^(InitialFlow|Shifting|MovingWall)\\."
                    "^WallTreatments/Hydrostatic\\." "^Stability\\.(HydrostaticTank|DamBreakHits|TooLowSound|TooLargeCfl)")
 set(KEEL_TESTS_bodies "^(BodyShape|BulletWorld)\\.")
 set(KEEL_TESTS_coupling "^(ImposedMotion|BodyCoupling|FloatingBox|FloatingCylinder|NeutralBody|WedgeFreeFall|WedgeImposed)\\."

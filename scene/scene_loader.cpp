@@ -110,7 +110,7 @@ int region_material(const Section& s, const Scene& scene) {
 }
 
 void read_physics(const Section& s, Scene& scene) {
-  s.allow({"gravity", "sigma", "boundary", "viscosity", "density_diffusion"});
+  s.allow({"gravity", "sigma", "boundary", "viscosity", "density_diffusion", "shifting"});
   scene.gravity = s.pair("gravity", "m/s^2", scene.gravity);
   scene.sigma = s.integer("sigma", kSigma, scene.sigma);
   scene.boundary = read_effect(s, "boundary", "boundary", scene.boundary.name);
@@ -118,6 +118,8 @@ void read_physics(const Section& s, Scene& scene) {
     scene.viscosity = read_effect(*viscosity, "model", "viscosity", std::nullopt, true);
   if (const auto diffusion = s.optional_section("density_diffusion"))
     scene.density_diffusion = read_effect(*diffusion, "model", "density_diffusion", std::nullopt, true);
+  if (const auto shifting = s.optional_section("shifting"))
+    scene.shifting = read_effect(*shifting, "model", "shifting", std::nullopt, true);
 }
 
 void read_time(const Section& s, Scene& scene) {
@@ -366,7 +368,7 @@ void read_bodies(const Section& root, Scene& scene) {
 
 Scene read_scene(const Section& root, const std::string& file) {
   root.allow({"case", "particles", "fluid", "materials", "physics", "time", "domain", "failure", "output",
-              "walls", "fluid_regions", "bodies", "contact", "probes"});
+              "walls", "fluid_regions", "bodies", "contact", "probes", "initial_flow"});
   Scene scene;
   read_case(root.section("case"), scene);
   read_particles(root.section("particles"), scene);
@@ -383,6 +385,8 @@ Scene read_scene(const Section& root, const std::string& file) {
   if (scene.fluid.empty() && scene.bodies.empty())
     root.fail("fluid_regions", "required key is missing; expected at least 1 [[fluid_regions]] table(s) (or a body)");
   if (const auto contact = root.optional_section("contact")) read_contact(*contact, scene);
+  if (const auto flow = root.optional_section("initial_flow"))
+    scene.initial_flow = read_effect(*flow, "model", "initial_flow", std::nullopt, true);
   read_probes(root, scene);
   return scene;
 }

@@ -7,11 +7,24 @@ namespace keel {
 FusedFactors::FusedFactors(const FluidParams& params) : fp(params) {}
 FusedFactors::~FusedFactors() = default;
 
+void FusedFactors::at_rest_walls(const Particles& p) {
+  const std::size_t n = p.size();
+  motion_x.resize(n), motion_z.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto kind = static_cast<Kind>(p.kind[i]);
+    const bool wall = kind == Kind::wall || kind == Kind::image_wall;
+    motion_x[i] = wall ? 0.0 : p.vx[i], motion_z[i] = wall ? 0.0 : p.vz[i];
+  }
+  vx = motion_x.data(), vz = motion_z.data();
+}
+
 void FusedFactors::prepare(const Particles& p) {
   const std::size_t n = p.size();
   for (auto* v : {&u, &w, &iw, &c, &vol, &fluid, &ax, &az, &drho}) v->resize(n);
   x = p.x.data(), z = p.z.data(), vx = p.vx.data(), vz = p.vz.data();
   rho = p.rho.data(), m = p.m.data();
+  if (fp.wall_surfaces_move) at_rest_walls(p);
   const double* mat = fp.materials(p);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

@@ -34,6 +34,8 @@ struct FluidParams {
   double gx, gz;
   int sigma;               // 2: Monaghan 1992; 1: Colagrossi & Landrini 2003
   bool walls_evolve;       // dynamic boundary particles integrate continuity (Crespo 2007)
+  bool wall_surfaces_move = false;  // some wall has a surface velocity (a lid, a belt): its
+                                    // particles' vx, vz hold it, though they stay in place
   int body_force = -1;     // first of four fields (pressure x, z; viscous x, z) that receive the
                            // fluid force on each body particle; -1 when the scene has no bodies
   int material = -1;       // the field of each particle's material index; -1: one material (eos)
@@ -65,17 +67,23 @@ struct FusedFactors {
   FusedFactors(const FusedFactors&) = delete;
   FusedFactors& operator=(const FusedFactors&) = delete;
   // σ formulation: the pressure term of Eq. 12 is u_a w_b + w_a u_b with u = p/ρ^σ,
-  // w = ρ^(σ−2); continuity weighs m_b by w_b / w_a. Zeroes the sums.
+  // w = ρ^(σ−2); continuity weighs m_b by w_b / w_a. Zeroes the sums. With moving wall
+  // surfaces, vx and vz are the particles' own motion: zero on walls, whose particles stay in
+  // place (continuity would otherwise compress the fluid where a lid meets a side wall); only
+  // viscous terms take a surface velocity, through viscous_velocity().
   void prepare(const Particles& p);
   // Rates into the particles: gravity added for fluid; continuity for walls if dynamic (Crespo
   // et al. 2007); a body particle's ax, az are left alone (they hold its rigid acceleration, set
   // by the coupling).
   RateStats finish(Particles& p, double max_mu) const;
+  // vx, vz point at a copy of the velocities with the wall particles' set to zero
+  void at_rest_walls(const Particles& p);
 
   const FluidParams fp;
   const double *x = nullptr, *z = nullptr, *vx = nullptr, *vz = nullptr, *rho = nullptr, *m = nullptr;
   std::vector<double> u, w, iw, c, vol;
   std::vector<double> fluid;  // 1 + the material index for fluid, 0 otherwise
+  std::vector<double> motion_x, motion_z;  // the particles' motion, with moving wall surfaces
   std::vector<double> ax, az, drho;  // pair sums
 };
 

@@ -116,6 +116,7 @@ struct Scene {
   EffectChoice boundary{"dynamic", {}};
   EffectChoice viscosity;
   EffectChoice density_diffusion;
+  EffectChoice shifting;                // particle shifting after each step
 
   // [time]
   EffectChoice integrator{"symplectic", {}};
@@ -134,6 +135,9 @@ struct Scene {
   double series_interval = 0;     // 0 = every step
   // particle fields in each snapshot besides x, z (names from the particles' field table)
   std::vector<std::string> output_fields = {"vx", "vz", "rho", "p", "kind", "id"};
+
+  // [initial_flow]: a velocity and pressure field the fluid starts with (empty: at rest)
+  EffectChoice initial_flow;
 
   std::vector<WallShape> walls;
   std::vector<FluidRegion> fluid;

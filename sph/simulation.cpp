@@ -20,6 +20,7 @@ FluidParams make_fluid_params(const Scene& s) {
   f.gz = s.gravity[1];
   f.sigma = s.sigma;
   f.walls_evolve = s.boundary.name == "dynamic";
+  for (const WallShape& w : s.walls) f.wall_surfaces_move = f.wall_surfaces_move || w.velocity != Vec2{0, 0};
   return f;
 }
 
@@ -70,6 +71,7 @@ Simulation::Simulation(const Scene& scene, std::unique_ptr<StepHook> bodies)
       support_(kernel_support(scene)),
       p_(generate(scene, support_, bodies.get(), fp_)),
       cells_(make_cells(scene, p_, support_)) {
+  start_initial_flow(scene_, fp_, p_);
   if (bodies) {
     fp_.body_force = static_cast<int>(p_.add_field("fluid_force_px", kWork));
     for (const char* name : {"fluid_force_pz", "fluid_force_vx", "fluid_force_vz"}) p_.add_field(name, kWork);
@@ -93,6 +95,7 @@ Simulation::Simulation(const Scene& scene, std::unique_ptr<StepHook> bodies)
     wall_pass_ = build_wall_pass(scene_, fp_, vol, noslip);
   }
   pre_passes_ = build_pre_passes(scene_, fp_, p_);
+  shifting_ = build_shifting(scene_, fp_);
   if (scene_.periodic[0] || scene_.periodic[1]) {
     check_bodies_off_periodic_edges(scene_, p_, cells_.cell());
     periodic_ = std::make_unique<PeriodicImages>(scene_, cells_.cell());
@@ -169,6 +172,7 @@ void Simulation::step() {
   if (periodic_) periodic_->pair_up(p_);
   lap(times_.sort);
   dt_ = integrator_->advance(p_, *this);
+  if (shifting_) shift();
   if (periodic_) periodic_->drop(p_, cells_);
   lap(times_.integrate);
   run_hooks(kEndOfStep);
@@ -177,6 +181,13 @@ void Simulation::step() {
   ++steps_;
   check_health();
   lap(times_.checks);
+}
+
+// The images follow their originals to n+1 first: they are the fluid's neighbours across a
+// periodic edge.
+void Simulation::shift() {
+  if (periodic_) periodic_->refresh(p_);
+  shifting_->apply(p_, cells_, dt_);
 }
 
 // What is wrong with particle i, or nullptr.

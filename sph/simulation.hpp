@@ -1,7 +1,8 @@
 // One SPH run: particles, cell list and the passes a scene names, advanced step by step.
 // The step: hooks at its start → sort by cell → the integrator's stages (each asks for rates:
 // wall pass, the passes the scene's effects add (sph/pre_pass.hpp), then the fused pair pass) →
-// hooks at its end (bodies to n+1) → failure check.
+// particle shifting, if the scene has it (sph/shifting.hpp) → hooks at its end (bodies to n+1)
+// → failure check.
 #pragma once
 #include <chrono>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "sph/particles.hpp"
 #include "sph/pre_pass.hpp"
 #include "sph/scene.hpp"
+#include "sph/shifting.hpp"
 #include "sph/step_hook.hpp"
 
 namespace keel {
@@ -83,6 +85,7 @@ class Simulation final : private RateSource {
   double choose_dt() override;
   void lap(double& into);  // adds the time since the last lap to `into`
   void run_hooks(StepPoint point);
+  void shift();  // the scene's particle shifting at the end of the step
   const char* failure_of(std::size_t i) const;
   void check_health() const;
 
@@ -94,6 +97,7 @@ class Simulation final : private RateSource {
   std::unique_ptr<InteractionPass> interaction_;
   std::unique_ptr<WallPressurePass> wall_pass_;
   PrePasses pre_passes_;
+  std::unique_ptr<ShiftingPass> shifting_;  // null unless the scene names a shifting effect
   std::unique_ptr<PeriodicImages> periodic_;  // null unless the domain has a periodic axis
   std::unique_ptr<Integrator> integrator_;
   std::vector<std::unique_ptr<StepHook>> hooks_;

@@ -54,9 +54,13 @@ const std::vector<FamilyInfo>& effect_families() {
       {"viscosity", "physics.viscosity.model", "Momentum diffusion (seed Eq. 3, the term Θ)", "none", true},
       {"density_diffusion", "physics.density_diffusion.model", "A diffusive term in continuity (delta-SPH)", "none",
        true},
+      {"shifting", "physics.shifting.model", "Particle shifting: a displacement after each step that keeps the "
+       "particles evenly spread", "none", true},
       {"boundary", "physics.boundary", "How wall and body particles take their pressure", "dynamic", false},
       {"integrator", "time.integrator", "Time stepping", "symplectic", false},
       {"contact", "contact.model", "Solid-solid contact between bodies, walls and other bodies", "none", true},
+      {"initial_flow", "initial_flow.model", "A velocity, pressure and density field the fluid starts with",
+       "none (at rest, hydrostatic)", true},
   };
   return families;
 }

@@ -4,9 +4,12 @@
 #include "sph/effects/registry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <variant>
 
+#include "sph/effects/fickian_shifting.hpp"
+#include "sph/effects/taylor_green.hpp"
 #include "sph/fused/fused.hpp"
 
 namespace keel {
@@ -87,6 +90,37 @@ const Rows<AnyDiffusion> diffusions = {
      [](const Build& b) { return FourtakasDiffusion{2.0 * b.c["delta"] * b.fp.h, 0, 0, 0, 0}.at(b.fp.eos); }},
 };
 
+using ShiftingMaker = std::function<std::unique_ptr<ShiftingPass>(const Build&)>;
+const std::vector<Row<ShiftingMaker>> shiftings = {
+    {{"shifting", "fickian",
+      "Fickian particle shifting, Lind et al. (2012), D = A h U_max dt with the largest fluid speed U_max "
+      "(scaled as Sun et al. 2017); confined and periodic flows only (no free-surface treatment)",
+      {number("A", "", "coefficient A of the shifting diffusion D = A h U_max dt", 16.0, 0)}, {}, {}},
+     [](const Build& b) {
+       return std::visit(
+           [&](auto k) -> std::unique_ptr<ShiftingPass> {
+             return std::make_unique<FickianShifting<decltype(k)>>(k, b.c["A"], b.fp.h);
+           },
+           make_kernel(b.s));
+     }},
+};
+
+// the flow's fields set on the fluid particles (which exist, at rest and hydrostatic)
+using InitialFlowMaker = std::function<void(const Build&, Particles&)>;
+const std::vector<Row<InitialFlowMaker>> initial_flows = {
+    {{"initial_flow", "taylor_green",
+      "Taylor-Green vortex (Taylor & Green 1937) with the pressure that balances it, period L the side of the "
+      "domain, which must be square and periodic in x and z",
+      {number_param("U", "m/s", "velocity amplitude", std::nullopt, 0, true)}, {}, {}},
+     [](const Build& b, Particles& p) {
+       const double lx = b.s.domain_max[0] - b.s.domain_min[0], lz = b.s.domain_max[1] - b.s.domain_min[1];
+       if (!b.s.periodic[0] || !b.s.periodic[1] || std::abs(lx - lz) > 1e-9 * lx)
+         throw SceneError(b.s.path + ": initial_flow.model = \"taylor_green\": expected a square domain periodic "
+                          "in x and z (domain.periodic = [\"x\", \"z\"], domain.max - domain.min equal in x and z)");
+       TaylorGreenVortex{b.c["U"], lx, b.s.domain_min[0], b.s.domain_min[1]}.start(p, b.fp);
+     }},
+};
+
 // a wall pass for the scene's kernel; null: the walls are handled inside the pair pass
 using WallPassMaker =
     std::function<std::unique_ptr<WallPressurePass>(const Build&, std::size_t volume_field, int noslip)>;
@@ -145,8 +179,10 @@ const std::vector<EffectInfo>& registered_effects() {
     collect(kernels, r);
     collect(viscosities, r);
     collect(diffusions, r);
+    collect(shiftings, r);
     collect(boundaries, r);
     collect(integrators, r);
+    collect(initial_flows, r);
     return r;
   }();
   return rows;
@@ -215,12 +251,23 @@ std::unique_ptr<Integrator> build_integrator(const Scene& s, bool walls_evolve) 
   return pick(integrators, "integrator", s.integrator, s).build({s, f, s.integrator}, walls_evolve);
 }
 
+std::unique_ptr<ShiftingPass> build_shifting(const Scene& s, const FluidParams& fp) {
+  if (s.shifting.empty()) return nullptr;
+  return pick(shiftings, "shifting", s.shifting, s).build({s, fp, s.shifting});
+}
+
+void start_initial_flow(const Scene& s, const FluidParams& fp, Particles& p) {
+  if (!s.initial_flow.empty()) pick(initial_flows, "initial_flow", s.initial_flow, s).build({s, fp, s.initial_flow}, p);
+}
+
 std::vector<std::string> active_effects(const Scene& s) {
   std::vector<std::string> e = {"kernel:" + s.kernel.name, "boundary:" + s.boundary.name,
                                 "integrator:" + s.integrator.name, "formulation:sigma=" + std::to_string(s.sigma),
                                 "eos:tait"};
   if (!s.viscosity.empty()) e.push_back("viscosity:" + s.viscosity.name);
   if (!s.density_diffusion.empty()) e.push_back("density_diffusion:" + s.density_diffusion.name);
+  if (!s.shifting.empty()) e.push_back("shifting:" + s.shifting.name);
+  if (!s.initial_flow.empty()) e.push_back("initial_flow:" + s.initial_flow.name);
   if (!s.bodies.empty()) e.push_back("bodies:bullet");
   for (const auto& b : s.bodies) e.push_back("body:" + b.name + ":" + b.shape + ":" + b.motion);
   if (!s.contact.model.empty())

@@ -15,6 +15,7 @@
 #include "sph/kernels/any_kernel.hpp"
 #include "sph/pre_pass.hpp"
 #include "sph/scene.hpp"
+#include "sph/shifting.hpp"
 
 namespace keel {
 
@@ -44,6 +45,11 @@ PrePasses build_pre_passes(const Scene& s, const FluidParams& fp, Particles& p);
 // whether the scene's viscosity takes the walls' no-slip velocity (Adami walls extrapolate it)
 bool needs_noslip_velocity(const Scene& s);
 std::unique_ptr<Integrator> build_integrator(const Scene& s, bool walls_evolve);
+// The scene's particle shifting, run after each step, or null when it names none.
+std::unique_ptr<ShiftingPass> build_shifting(const Scene& s, const FluidParams& fp);
+// Gives the fluid particles of `p` the scene's initial flow (nothing when it names none);
+// throws SceneError when the scene cannot hold that flow.
+void start_initial_flow(const Scene& s, const FluidParams& fp, Particles& p);
 
 // Effects active in this scene, as "family:name" strings (for run.json and `keel check`).
 std::vector<std::string> active_effects(const Scene& s);
