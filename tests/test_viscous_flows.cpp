@@ -1,12 +1,14 @@
 // Viscous flow against theory: the start-up of Poiseuille and Couette flow between plates
-// (Morris, Fox & Zhu 1997) with laminar viscosity, Adami walls and a channel periodic in x, and
-// the periodic images themselves (pair sums equal a direct nearest-image sum; a uniform stream
-// in a periodic box stays uniform).
+// (Morris, Fox & Zhu 1997) with laminar viscosity, Adami walls and a channel periodic in x; the
+// energy decay of the Taylor-Green vortex; the centre lines of the lid-driven cavity against
+// Ghia, Ghia & Shin (1982); and the periodic images themselves (pair sums equal a direct
+// nearest-image sum; a uniform stream in a periodic box stays uniform).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include "analytic_flows.hpp"
@@ -84,6 +86,90 @@ TEST(ViscousFlow, CouetteStartUpWithin1PercentOfSeries) {
   const auto exact = [&](double z, double t) { return analytic::couette_u(z, t, U, kNu, kL); };
   const std::vector<double> e = errors_at("couette.toml", {0.1, 0.2, 1.0}, U, exact);
   for (std::size_t k = 0; k < e.size(); ++k) EXPECT_LT(e[k], 0.01) << "time " << k;
+}
+
+// ---- Taylor-Green vortex and lid-driven cavity (cases/taylor_green.toml, lid_driven_cavity.toml)
+
+// The decay rate of the kinetic energy, −d ln E/dt, by a least-squares line through ln E sampled
+// every 0.01 s from t = 0 to the case's t_end, relative to 16π²ν/L², minus 1.
+double taylor_green_decay_rate_error(double dx) {
+  Simulation sim(test::load_case("taylor_green.toml", {"particles.dx=" + std::to_string(dx)}));
+  double st = 0, sy = 0, stt = 0, sty = 0, n = 0;
+  const auto sample = [&] {
+    const double t = sim.time(), y = std::log(sim.energy().kinetic);
+    st += t, sy += y, stt += t * t, sty += t * y, n += 1;
+  };
+  sample();
+  for (double t = 0.01; t < sim.scene().t_end + 1e-9; t += 0.01) {
+    sim.run_to(t);
+    sample();
+  }
+  const double slope = (n * sty - st * sy) / (n * stt - st * st);
+  return -slope / (16 * std::numbers::pi * std::numbers::pi * 0.01) - 1;
+}
+
+// Re = 100 with Fickian shifting (A = 16). Measured: +2.61% at L/20 and +0.96% at L/40 (+0.35%
+// at L/80: order 1.45 on both intervals); without shifting +64% at L/40. The tolerance at L/40
+// is the measured error with a third to spare, and the error must at least halve from L/20
+// (order 1 or more).
+TEST(ViscousFlow, TaylorGreenEnergyDecayRateWithin1Point3PercentAtL40AndConverging) {
+  const double coarse = taylor_green_decay_rate_error(0.05), fine = taylor_green_decay_rate_error(0.025);
+  EXPECT_LT(std::abs(fine), 0.013) << "L/20: " << coarse << ", L/40: " << fine;
+  EXPECT_LT(std::abs(fine), 0.5 * std::abs(coarse)) << "L/20: " << coarse << ", L/40: " << fine;
+}
+
+// The velocity component `c` (0: u, 1: w) at (x, z) from the fluid particles: a linear fit
+// weighted by a Wendland C2 weight of radius `radius`, exact for a linear field, so a point next
+// to a wall is not pulled towards the fluid's side by the missing half of its neighbourhood.
+double fitted_velocity(const Particles& p, int c, double x, double z, double radius) {
+  double a[3][3] = {}, b[3] = {};
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    if (p.kind[j] != static_cast<std::uint8_t>(Kind::fluid)) continue;
+    const double rx = p.x[j] - x, rz = p.z[j] - z, q = std::hypot(rx, rz) / radius;
+    if (q >= 1) continue;
+    const double w = std::pow(1 - q, 4) * (1 + 4 * q), v = c == 0 ? p.vx[j] : p.vz[j], e[3] = {1, rx, rz};
+    for (int r = 0; r < 3; ++r) {
+      b[r] += w * e[r] * v;
+      for (int s = 0; s < 3; ++s) a[r][s] += w * e[r] * e[s];
+    }
+  }
+  // Cramer's rule for the constant term
+  const auto det = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  double a0[3][3];
+  for (int r = 0; r < 3; ++r) a0[r][0] = b[r], a0[r][1] = a[r][1], a0[r][2] = a[r][2];
+  return det(a0) / det(a);
+}
+
+// u on the vertical centre line and w on the horizontal one at Ghia's interior points (the end
+// points are the walls' own values), averaged over the times `at`, minus Ghia's values, over U.
+std::vector<double> cavity_centre_line_errors(const std::vector<std::string>& sets, const std::vector<double>& at) {
+  const Scene s = test::load_case("lid_driven_cavity.toml", sets);
+  const auto u_ref = test::reference("ghia_1982_cavity_u_vertical_centreline.csv");
+  const auto w_ref = test::reference("ghia_1982_cavity_v_horizontal_centreline.csv");
+  std::vector<double> sum(u_ref.size() + w_ref.size() - 4, 0.0);
+  Simulation sim(s);
+  for (double t : at) {
+    sim.run_to(t);
+    std::size_t k = 0;
+    for (std::size_t r = 1; r + 1 < u_ref.size(); ++r)
+      sum[k++] += fitted_velocity(sim.particles(), 0, 0.5, u_ref[r][0], 2 * s.dx) - u_ref[r][1];
+    for (std::size_t r = 1; r + 1 < w_ref.size(); ++r)
+      sum[k++] += fitted_velocity(sim.particles(), 1, w_ref[r][0], 0.5, 2 * s.dx) - w_ref[r][1];
+  }
+  for (double& e : sum) e /= static_cast<double>(at.size());
+  return sum;
+}
+
+// Re = 100 at L/25, profiles averaged over t = 8 to 10 s (every 0.5 s), 30 interior points.
+// Measured: RMS 0.85% of the lid speed (the bound: 3%), 23 CPU s.
+TEST(ViscousFlow, LidDrivenCavityRe100CentreLinesWithin3PercentOfGhia) {
+  const std::vector<double> e = cavity_centre_line_errors({"case.t_end=10"}, {8.0, 8.5, 9.0, 9.5, 10.0});
+  double sum2 = 0;
+  for (double v : e) sum2 += v * v;
+  EXPECT_LT(std::sqrt(sum2 / static_cast<double>(e.size())), 0.03);
 }
 
 // A box filled with fluid, periodic in x and z, no walls.
