@@ -121,9 +121,16 @@ class Run:
         return self.memo("body " + name, lambda: ct.read_csv(os.path.join(self.dir, "bodies", name + ".csv")))
 
     def final_snapshot(self):
-        last = sorted(glob.glob(os.path.join(self.dir, "snapshots", "snap_*.h5")))[-1]
-        with h5py.File(last) as f:
-            return {k: f[k][:] for k in ("x", "z", "vx", "vz", "p", "kind")}
+        return self.snapshots()[-1]
+
+    def snapshots(self, t_from=-math.inf):
+        """The snapshots at t >= t_from, in time order: x, z, vx, vz, p, kind and t."""
+        out = []
+        for path in sorted(glob.glob(os.path.join(self.dir, "snapshots", "snap_*.h5"))):
+            with h5py.File(path) as f:
+                if f.attrs["time"] >= t_from:
+                    out.append({"t": float(f.attrs["time"]), **{k: f[k][:] for k in ("x", "z", "vx", "vz", "p", "kind")}})
+        return out
 
     def memo(self, key, compute):
         if key not in self._memo:
@@ -181,8 +188,9 @@ def previous_cpu(run):
     return read_json(os.path.join(run.dir, "validate.json")).get("cpu_seconds", 0.0)
 
 
-def case_path(case):
-    return os.path.join(ROOT, "cases", case + ".toml")
+def case_path(name):
+    """The scene file of case `name`: cases/<its scene, or its name>.toml."""
+    return os.path.join(ROOT, "cases", (CASES[name].scene or name) + ".toml")
 
 
 # ---------------------------------------------------------------- metrics
@@ -518,6 +526,177 @@ def draw_zero(ax, runs):
     ax.axhline(0, color="k", lw=0.8)
 
 
+# ---- Poiseuille and Couette start-up (Morris et al. 1997): the series of tests/analytic_flows.hpp
+
+NU_PLATES, L_PLATES, F_POISEUILLE, U_COUETTE = 1e-6, 1e-3, 1e-4, 1.25e-5
+U_MAX_POISEUILLE = F_POISEUILLE * L_PLATES ** 2 / (8 * NU_PLATES)
+
+
+def poiseuille_u(z, t, F=F_POISEUILLE, nu=NU_PLATES, L=L_PLATES, terms=200):
+    """Plane Poiseuille start-up from rest (Morris, Fox & Zhu 1997, Eq. 21): the steady parabola
+    minus the decaying odd sine modes (tests/analytic_flows.hpp, poiseuille_u)."""
+    n = 2.0 * np.arange(terms) + 1.0
+    z = np.asarray(z, float)[..., None]
+    modes = 4 * F * L ** 2 / (nu * math.pi ** 3 * n ** 3) * np.sin(n * math.pi * z / L) * np.exp(-(n * math.pi / L) ** 2 * nu * t)
+    return F / (2 * nu) * z[..., 0] * (L - z[..., 0]) - modes.sum(-1)
+
+
+def couette_u(z, t, U=U_COUETTE, nu=NU_PLATES, L=L_PLATES, terms=200):
+    """Plane Couette start-up, upper plate set moving at t = 0 (Morris et al. 1997, Eq. 22): the
+    linear profile plus the decaying sine modes (tests/analytic_flows.hpp, couette_u)."""
+    n = np.arange(1, terms + 1, dtype=float)
+    z = np.asarray(z, float)[..., None]
+    modes = 2 * U * (-1.0) ** n / (n * math.pi) * np.sin(n * math.pi * z / L) * np.exp(-(n * math.pi / L) ** 2 * nu * t)
+    return U * z[..., 0] / L + modes.sum(-1)
+
+
+def row_profile(run):
+    """Mean u and mean z of each row of fluid particles (bins of dx in z) in the last snapshot,
+    as the physics test: (z, u, t)."""
+    s, dx = run.final_snapshot(), run.scene["particles"]["dx"]
+    fluid = s["kind"] == 0
+    rows = np.floor(s["z"][fluid] / dx).astype(int)
+    count = np.bincount(rows)
+    keep = count > 0
+    z = np.bincount(rows, s["z"][fluid])[keep] / count[keep]
+    return z, np.bincount(rows, s["vx"][fluid])[keep] / count[keep], s["t"]
+
+
+def profile_error(exact, scale):
+    """Largest |row mean u - the series at the row's mean z| in the last snapshot, over `scale`
+    (ctest ViscousFlow.PoiseuilleStartUp..., CouetteStartUp...)."""
+    def value(run):
+        z, u, t = row_profile(run)
+        return np.abs(u - exact(z, t)).max() / scale
+    return value
+
+
+def profile_curve(scale):
+    def curve(run):
+        z, u, _ = row_profile(run)
+        return u / scale, z / L_PLATES
+    return curve
+
+
+def draw_series(exact, scale):
+    def draw(ax, runs):
+        ok = [r for r in runs if r.ok]
+        t = ok[-1].final_snapshot()["t"] if ok else 1.0
+        z = np.linspace(0, L_PLATES, 101)
+        ax.plot(exact(z, t) / scale, z / L_PLATES, "k--", lw=0.8, label=f"series, t = {t:.2f} s")
+    return draw
+
+
+# ---- Taylor-Green vortex: kinetic energy against exp(-16 pi^2 nu t / L^2)
+
+def taylor_green_rate(run):
+    """-d ln E/dt of the fluid's kinetic energy, a least-squares line through every series row
+    (0 <= t <= t_end), as the physics test."""
+    s = run.table
+    return -np.polyfit(s["t"], np.log(s["kinetic_energy"]), 1)[0]
+
+
+def taylor_green_exact_rate(run):
+    nu = run.scene["physics"]["viscosity"]["nu"]
+    side = run.scene["domain"]["max"][0] - run.scene["domain"]["min"][0]
+    return 16 * math.pi ** 2 * nu / side ** 2
+
+
+def taylor_green_rate_error(run):
+    return taylor_green_rate(run) / taylor_green_exact_rate(run) - 1
+
+
+def taylor_green_energy_curve(run):
+    s = run.table
+    return s["t"], s["kinetic_energy"] / s["kinetic_energy"][0]
+
+
+def draw_taylor_green(ax, runs):
+    ok = [r for r in runs if r.ok]
+    if ok:
+        t = np.linspace(0, ok[-1].table["t"][-1], 50)
+        ax.plot(t, np.exp(-taylor_green_exact_rate(ok[-1]) * t), "k--", lw=0.8, label="exp(−16π²νt/L²)")
+
+
+# ---- lid-driven cavity: centre lines against Ghia, Ghia & Shin (1982)
+
+GHIA_U, GHIA_V = "ghia_1982_cavity_u_vertical_centreline.csv", "ghia_1982_cavity_v_horizontal_centreline.csv"
+
+
+def ghia(name, re):
+    """Ghia's interior points of one centre line (the end points are the walls' own values):
+    (coordinate along the line, velocity over U) for Re = re."""
+    with open(os.path.join(HERE, "reference", name)) as f:
+        rows = [line.strip() for line in f if line.strip() and not line.startswith("#")]
+    header = rows[0].split(",")
+    data = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
+    column = header.index(("u" if name == GHIA_U else "v") + f"_re{re}")
+    return data[1:-1, 0], data[1:-1, column]
+
+
+def fitted(s, component, px, pz, radius):
+    """The velocity component at the points (px, pz) from the fluid particles of snapshot s: a
+    linear fit weighted by a Wendland C2 weight of `radius` (as the physics test: exact for a
+    linear field, so the points next to a wall are not pulled towards the fluid's side)."""
+    fluid = s["kind"] == 0
+    x, z, v = s["x"][fluid], s["z"][fluid], s[component][fluid]
+    out = []
+    for a, b in zip(px, pz):
+        q = np.hypot(x - a, z - b) / radius
+        m = q < 1
+        w = (1 - q[m]) ** 4 * (1 + 4 * q[m])
+        basis = np.stack([np.ones(m.sum()), x[m] - a, z[m] - b], 1)
+        out.append(np.linalg.solve((basis * w[:, None]).T @ basis, (basis * w[:, None]).T @ v[m])[0])
+    return np.array(out)
+
+
+def cavity_profiles(re, window):
+    """u on the vertical centre line and w on the horizontal one at Ghia's interior points,
+    averaged over the snapshots of the last `window` seconds, over U: (y, u, x, w, Ghia's u, v)."""
+    def compute(run):
+        y, u_ref = ghia(GHIA_U, re)
+        x, v_ref = ghia(GHIA_V, re)
+        lid = run.scene["walls"][0]["velocity"][0]
+        radius = 2 * run.scene["particles"]["dx"]
+        snaps = run.snapshots(run.scene["case"]["t_end"] - window - 1e-6)
+        u = np.mean([fitted(s, "vx", np.full_like(y, 0.5), y, radius) for s in snaps], 0) / lid
+        w = np.mean([fitted(s, "vz", x, np.full_like(x, 0.5), radius) for s in snaps], 0) / lid
+        return y, u, x, w, u_ref, v_ref
+    return lambda run: run.memo(f"cavity {re} {window}", lambda: compute(run))
+
+
+def cavity_rms(profiles):
+    """RMS over both centre lines of the averaged profile minus Ghia's, over U."""
+    def value(run):
+        _, u, _, w, u_ref, v_ref = profiles(run)
+        return rms(np.concatenate([u - u_ref, w - v_ref]))
+    return value
+
+
+def draw_ghia(name, re):
+    def draw(ax, runs):
+        c, v = ghia(name, re)
+        xy = (v, c) if name == GHIA_U else (c, v)
+        ax.plot(*xy, "ko", mfc="none", ms=4, label=f"Ghia et al. (1982), Re = {re}")
+    return draw
+
+
+def cavity_case(re, levels, fine, window, base, note):
+    profiles = cavity_profiles(re, window)
+    return Case(
+        compared=f"u on the vertical and v on the horizontal centre line at Re = {re} against Ghia, Ghia & Shin "
+                 f"(1982) Tables I and II: the profiles fitted at Ghia's 15 + 15 interior points, averaged over the "
+                 f"snapshots of the last {window:g} s, RMS of the difference over the lid speed",
+        levels=levels, fine=fine,
+        metrics=[Metric(f"RMS vs Ghia, Re {re}", cavity_rms(profiles), 0.03, "abs", "{:.2%}",
+                        "3% of the lid speed (the issue's bound at Re = 100; ctest "
+                        "ViscousFlow.LidDrivenCavityRe100CentreLinesWithin3PercentOfGhia)" if re == 100 else
+                        "the Re = 100 bound; at Re = 1000 the issue asks for the value only")],
+        panels=[Panel("u on x = L/2", "u / U", "y / L", lambda r: profiles(r)[1::-1], draw_ghia(GHIA_U, re)),
+                Panel("v on y = L/2", "x / L", "v / U", lambda r: profiles(r)[2:4], draw_ghia(GHIA_V, re))],
+        base=base, scene="lid_driven_cavity", note=note)
+
+
 # ---------------------------------------------------------------- cases
 
 @dataclass
@@ -541,6 +720,7 @@ class Case:
     base: list = field(default_factory=list)  # overrides of every run
     variants: dict = field(default_factory=lambda: {"": []})  # name -> overrides, each a series
     note: str = ""  # what the reader should know when judging the numbers
+    scene: str = ""  # the cases/*.toml stem it runs (default: the case's name)
 
 
 def ladder(name, length, ratios, extra=lambda r: []):
@@ -560,6 +740,38 @@ def floating(body, shape):
 
 BULLET = 'contact={model="bullet", restitution=0.0}'
 CASES = {
+    "poiseuille": Case(
+        compared="start-up of plane Poiseuille flow (Morris, Fox & Zhu 1997): the mean u of each row of fluid "
+                 "particles at t = 1 s (steady within 1e-4 of u_max) against the series solution, largest "
+                 "difference over u_max",
+        levels=ladder("L/dx", L_PLATES, [20, 40]), fine=ladder("L/dx", L_PLATES, [80]),
+        metrics=[Metric("profile error / u_max", profile_error(poiseuille_u, U_MAX_POISEUILLE), 0.01, "abs",
+                        "{:.2%}", "ctest ViscousFlow.PoiseuilleStartUpWithin1PercentOfMorrisSeries")],
+        panels=[Panel("u(z) at t_end", "u / u_max", "z / L", profile_curve(U_MAX_POISEUILLE),
+                      draw_series(poiseuille_u, U_MAX_POISEUILLE))]),
+    "couette": Case(
+        compared="start-up of plane Couette flow (Morris et al. 1997), upper plate at U: the mean u of each row of "
+                 "fluid particles at t = 1 s against the series solution, largest difference over U",
+        levels=ladder("L/dx", L_PLATES, [20, 40]), fine=ladder("L/dx", L_PLATES, [80]),
+        metrics=[Metric("profile error / U", profile_error(couette_u, U_COUETTE), 0.01, "abs", "{:.2%}",
+                        "ctest ViscousFlow.CouetteStartUpWithin1PercentOfSeries")],
+        panels=[Panel("u(z) at t_end", "u / U", "z / L", profile_curve(U_COUETTE), draw_series(couette_u, U_COUETTE))]),
+    "taylor_green": Case(
+        compared="decay rate of the kinetic energy of the Taylor-Green vortex at Re = 100 (a least-squares line "
+                 "through ln E over 0-1 s) against 16π²ν/L²",
+        levels=ladder("L/dx", 1.0, [20, 40]), fine=ladder("L/dx", 1.0, [80]),
+        metrics=[Metric("decay rate", taylor_green_rate_error, 0.013, "abs", "{:+.2%}",
+                        "ctest ViscousFlow.TaylorGreenEnergyDecayRateWithin1Point3PercentAtL40AndConverging")],
+        panels=[Panel("kinetic energy", "t (s)", "E / E(0)", taylor_green_energy_curve, draw_taylor_green, "log")]),
+    "lid_driven_cavity": cavity_case(
+        100, ladder("L/dx", 1.0, [25, 40]), ladder("L/dx", 1.0, [60]), 2.0, [],
+        "The case file's run: steady by t = 10 s (the profiles averaged over 8-10 s and 15-20 s differ by less "
+        "than their error at L/25 and L/40)."),
+    "lid_driven_cavity_re1000": cavity_case(
+        1000, ladder("L/dx", 1.0, [30, 50]), ladder("L/dx", 1.0, [70]), 10.0,
+        ["physics.viscosity.nu=0.001", "case.t_end=40", "output.snapshot_interval=1"],
+        "Steady by t = 30 s at L/50 (the instantaneous RMS stays within 8.5-8.7% from 30 to 60 s). The boundary "
+        "layers are about L/√Re = L/32 thick, one to two particle spacings at these resolutions."),
     "dam_break": Case(
         compared="front Z = x/a against T = t√(2g/a): Martin & Moyce (1952) Table 2, Koshizuka & Oka (1996) "
                  "experiment and MPS solution; RMS of the relative errors at the reference points with T ≤ 3, "

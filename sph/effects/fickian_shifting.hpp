@@ -5,15 +5,15 @@
 // Comput. Methods Appl. Mech. Engrg. 315) scale theirs, D = A h U_max dt: the particles are
 // rearranged about as fast as the flow disorders them, and not at all in a fluid at rest.
 // On an even lattice ∇C = 0 (every pair has its mirror), so nothing moves. Velocity, density
-// and mass stay with each particle (as in DualSPHysics and PySPH), so momentum and kinetic
+// and mass stay with each particle (as PySPH's FickianShift has it), so momentum and kinetic
 // energy are kept exactly. Continuity then keeps the compression the flow's disorder brings
 // while the shift undoes that disorder unseen: the mean density of a closed or periodic fluid
-// creeps up (measured: +0.95% in 1 s in the Taylor-Green box at L/40, +1.4% in 20 s in the
-// cavity at L/40), a rising uniform pressure that moves nothing. Changing each density by the
-// continuity of its displacement, δρ_a = Σ_b m_b (δr_a − δr_b)·∇_a W_ab, held the mean within
-// 0.1% but set off acoustic bursts (kinetic energy +7% over the exact decay at t = 0.18 s, L/40),
-// so it is not done. For confined and periodic flows only: at a free surface ∇C points into the
-// fluid and the shift would push the surface particles outwards.
+// creeps up (measured: +0.95% in 1 s in the Taylor-Green box at L/40, +1.3% in 10 s in the
+// cavity at Re = 100, L/40), a uniform rise of the pressure that acts as a background pressure.
+// Changing each density by the continuity of its displacement, δρ_a = Σ_b m_b (δr_a − δr_b) ·
+// ∇_a W_ab, held the mean within 0.1% but set off acoustic bursts (kinetic energy 7% above the
+// exact decay at t = 0.18 s, L/40), so it is not done. For confined and periodic flows only: at
+// a free surface ∇C points into the fluid and the shift would push the surface particles out.
 #pragma once
 #include <algorithm>
 #include <array>
