@@ -109,7 +109,7 @@ double taylor_green_decay_rate_error(double dx) {
 }
 
 // Re = 100 with Fickian shifting (A = 16). Measured: +2.61% at L/20 and +0.96% at L/40 (+0.35%
-// at L/80: order 1.45 on both intervals); without shifting +64% at L/40. The tolerance at L/40
+// at L/80: order 1.45 on both intervals); without shifting +62.9% at L/40. The tolerance at L/40
 // is the measured error with a third to spare, and the error must at least halve from L/20
 // (order 1 or more).
 TEST(ViscousFlow, TaylorGreenEnergyDecayRateWithin1Point3PercentAtL40AndConverging) {

@@ -124,12 +124,14 @@ class Run:
         return self.snapshots()[-1]
 
     def snapshots(self, t_from=-math.inf):
-        """The snapshots at t >= t_from, in time order: x, z, vx, vz, p, kind and t."""
+        """The snapshots at t >= t_from, in time order: x, z, vx, vz, p, kind and t (a run whose end
+        falls on a snapshot time writes that state twice: it is taken once)."""
         out = []
         for path in sorted(glob.glob(os.path.join(self.dir, "snapshots", "snap_*.h5"))):
             with h5py.File(path) as f:
-                if f.attrs["time"] >= t_from:
-                    out.append({"t": float(f.attrs["time"]), **{k: f[k][:] for k in ("x", "z", "vx", "vz", "p", "kind")}})
+                t = float(f.attrs["time"])
+                if t >= t_from and not (out and out[-1]["t"] == t):
+                    out.append({"t": t, **{k: f[k][:] for k in ("x", "z", "vx", "vz", "p", "kind")}})
         return out
 
     def memo(self, key, compute):
@@ -765,13 +767,15 @@ CASES = {
         panels=[Panel("kinetic energy", "t (s)", "E / E(0)", taylor_green_energy_curve, draw_taylor_green, "log")]),
     "lid_driven_cavity": cavity_case(
         100, ladder("L/dx", 1.0, [25, 40]), ladder("L/dx", 1.0, [60]), 2.0, [],
-        "The case file's run: steady by t = 10 s (the profiles averaged over 8-10 s and 15-20 s differ by less "
-        "than their error at L/25 and L/40)."),
+        "The case file's run, to t = 10 s: run on to 20 s, the profiles averaged over 8-10 s and 15-20 s differ "
+        "by 0.25% of U (RMS) at L/40, whose errors are 0.36% and 0.17%: the L/40 value still holds some of the "
+        "start-up."),
     "lid_driven_cavity_re1000": cavity_case(
         1000, ladder("L/dx", 1.0, [30, 50]), ladder("L/dx", 1.0, [70]), 10.0,
         ["physics.viscosity.nu=0.001", "case.t_end=40", "output.snapshot_interval=1"],
-        "Steady by t = 30 s at L/50 (the instantaneous RMS stays within 8.5-8.7% from 30 to 60 s). The boundary "
-        "layers are about L/√Re = L/32 thick, one to two particle spacings at these resolutions."),
+        "Steady by t = 30 s at L/50: run on to 60 s, the profiles averaged over 30-40, 40-50 and 50-60 s are "
+        "5.02%, 5.09% and 4.99% from Ghia's, and those of 30-40 and 50-60 s differ by 0.56%. The boundary layers "
+        "are about L/√Re = L/32 thick, one to two particle spacings at these resolutions."),
     "dam_break": Case(
         compared="front Z = x/a against T = t√(2g/a): Martin & Moyce (1952) Table 2, Koshizuka & Oka (1996) "
                  "experiment and MPS solution; RMS of the relative errors at the reference points with T ≤ 3, "
@@ -1206,7 +1210,10 @@ def headline_row(name, case, runs, values):
 
 
 def case_section(name, case, runs, values):
-    lines = [f"## {name}", "", f"`cases/{name}.toml`. Compared with: {case.compared}.", ""]
+    scene = f"`cases/{case.scene or name}.toml`"
+    if case.scene:  # another case's file, with this case's overrides
+        scene += " with " + ", ".join(f"`--set {s}`" for s in case.base)
+    lines = [f"## {name}", "", f"{scene}. Compared with: {case.compared}.", ""]
     if case.note:
         lines += [case.note, ""]
     lines += ["| metric | tolerance | source of the tolerance |", "|---|---|---|"]
