@@ -188,6 +188,7 @@ endforeach()
 set(KEEL_TESTS_sph "^(CellList|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamBreak|DamBreakWall|Threads|Hydrostatic)\\."
                    "^(ViscousFlow|Periodic|Materials|IntegratedFields|PoiseuilleSeries|CouetteSeries|TaylorGreen|LaminarSps)\\."
                    "^Boundaries/LaminarSpsOnWalls\\."
+                   "^(InitialFlow|Shifting|MovingWall)\\."
                    "^WallTreatments/Hydrostatic\\." "^Stability\\.(HydrostaticTank|DamBreakHits|TooLowSound|TooLargeCfl)")
 set(KEEL_TESTS_bodies "^(BodyShape|BulletWorld)\\.")
 set(KEEL_TESTS_coupling "^(ImposedMotion|BodyCoupling|FloatingBox|FloatingCylinder|NeutralBody|WedgeFreeFall|WedgeImposed)\\."

@@ -15,6 +15,7 @@
 #include "sph/kernels/any_kernel.hpp"
 #include "sph/pre_pass.hpp"
 #include "sph/scene.hpp"
+#include "sph/shifting.hpp"
 
 namespace keel {
 
@@ -42,6 +43,11 @@ PrePasses build_pre_passes(const FluidScene& s, const FluidParams& fp, Particles
 // whether the scene's viscosity takes the walls' no-slip velocity (Adami walls extrapolate it)
 bool needs_noslip_velocity(const FluidScene& s);
 std::unique_ptr<Integrator> build_integrator(const FluidScene& s, bool walls_evolve);
+// The scene's particle shifting, run after each step, or null when it names none.
+std::unique_ptr<ShiftingPass> build_shifting(const FluidScene& s, const FluidParams& fp);
+// Gives the fluid particles of `p` the scene's initial flow (nothing when it names none);
+// throws SceneError when the scene cannot hold that flow.
+void start_initial_flow(const FluidScene& s, const FluidParams& fp, Particles& p);
 
 // The fluid effects active in this scene, as "family:name" strings (coupling/scene.hpp adds the
 // bodies' and contact's for run.json and `keel check`).
