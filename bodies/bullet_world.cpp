@@ -3,6 +3,7 @@
 #include "bodies/bullet_world.hpp"
 
 #include "bodies/bullet_detail.hpp"
+#include "sph/wall_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,34 +74,24 @@ void add_segment(StaticSolid& solid, btCompoundShape& compound, Vec2 a, Vec2 b, 
   solid.parts.push_back(part);
 }
 
+// Bullet's static shape of a wall: a thin box behind each segment, and chords of the arc (each
+// chord within `tol` of the circle and turning at most `max_turn`) that carry the exact circle
+// for the contact normal. Material outside the circle (a tank) curves around the body: κ = +1/R.
 void wall_segments(const WallShape& w, double t, double tol, double max_turn, StaticSolid& solid,
                    btCompoundShape& c) {
-  if (w.shape == WallShape::Shape::box) {  // sides extended by t so the corners close
-    const double x0 = w.min[0], z0 = w.min[1], x1 = w.max[0], z1 = w.max[1];
-    add_segment(solid, c, {x0 - t, z0}, {x1 + t, z0}, {0, -1}, t);
-    add_segment(solid, c, {x0, z0 - t}, {x0, z1}, {-1, 0}, t);
-    add_segment(solid, c, {x1, z0 - t}, {x1, z1}, {1, 0}, t);
-    if (!w.open_top) add_segment(solid, c, {x0 - t, z1}, {x1 + t, z1}, {0, 1}, t);
-  } else if (w.shape == WallShape::Shape::polyline) {
-    const double side = w.side == WallShape::Side::left ? 1.0 : -1.0;  // wall particles lie on this side
-    for (std::size_t i = 0; i + 1 < w.points.size(); ++i) {
-      const Vec2 a = w.points[i], b = w.points[i + 1];
-      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
-      add_segment(solid, c, a, b, {-side * (b[1] - a[1]) / len, side * (b[0] - a[0]) / len}, t);
-    }
-  } else {  // arc: material outside the circle (a tank) curves around the body: κ = +1/R
-    const double dir = w.side == WallShape::Side::outside ? 1.0 : -1.0, deg = std::numbers::pi / 180.0;
-    const double a0 = w.start_deg * deg, a1 = w.end_deg * deg;
-    const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tol / w.radius)), max_turn);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a1 - a0) / step)));
-    for (int i = 0; i < n; ++i) {
-      const double u = a0 + (a1 - a0) * i / n, v = a0 + (a1 - a0) * (i + 1) / n, m = 0.5 * (u + v);
-      const Vec2 p{w.center[0] + w.radius * std::cos(u), w.center[1] + w.radius * std::sin(u)};
-      const Vec2 q{w.center[0] + w.radius * std::cos(v), w.center[1] + w.radius * std::sin(v)};
-      WallPart part;
-      part.cx = w.center[0], part.cz = w.center[1], part.kappa = dir / w.radius;
-      add_segment(solid, c, p, q, {dir * std::cos(m), dir * std::sin(m)}, t, part);
-    }
+  const WallSurface surface = wall_surface(w, t);
+  for (const WallSegment& s : surface.segments) add_segment(solid, c, s.a, s.b, s.into, t);
+  if (!surface.arc) return;
+  const WallArc& arc = *surface.arc;
+  const double step = std::min(2 * std::acos(std::max(-1.0, 1 - tol / arc.radius)), max_turn);
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(arc.to - arc.from) / step)));
+  for (int i = 0; i < n; ++i) {
+    const double u = arc.from + (arc.to - arc.from) * i / n, v = arc.from + (arc.to - arc.from) * (i + 1) / n;
+    const double m = 0.5 * (u + v);
+    WallPart part;
+    part.cx = arc.centre[0], part.cz = arc.centre[1], part.kappa = arc.into / arc.radius;
+    add_segment(solid, c, arc.point(u, arc.radius), arc.point(v, arc.radius),
+                {arc.into * std::cos(m), arc.into * std::sin(m)}, t, part);
   }
 }
 

@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <unordered_map>
+
+#include "sph/wall_geometry.hpp"
 
 namespace keel {
 namespace {
@@ -15,51 +16,35 @@ struct Point { double x, z; };
 
 int steps(double length, double dx) { return std::max(1, static_cast<int>(std::lround(length / dx))); }
 
-void box_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
-  const double x0 = w.min[0], z0 = w.min[1], x1 = w.max[0], z1 = w.max[1];
-  const int nx = steps(x1 - x0, dx) + 2 * layers, nz = steps(z1 - z0, dx);
-  const double sz = (z1 - z0) / nz;
-  for (int k = 0; k < layers; ++k) {
-    const double off = (k + 0.5) * dx;
-    for (int i = 0; i < nx; ++i) {  // floor (and lid) rows run under the side walls: corners
-      const double x = x0 - layers * dx + (i + 0.5) * (x1 - x0 + 2 * layers * dx) / nx;
-      out.push_back({x, z0 - off});
-      if (!w.open_top) out.push_back({x, z1 + off});
-    }
-    for (int j = 0; j < nz; ++j) {
-      out.push_back({x0 - off, z0 + (j + 0.5) * sz});
-      out.push_back({x1 + off, z0 + (j + 0.5) * sz});
-    }
-  }
-}
-
-void polyline_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
-  const double side = w.side == WallShape::Side::left ? 1.0 : -1.0;
-  for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
-    const double ax = w.points[s][0], az = w.points[s][1];
-    const double ex = w.points[s + 1][0] - ax, ez = w.points[s + 1][1] - az;
-    const double len = std::hypot(ex, ez);
-    const double tx = ex / len, tz = ez / len, nx = -tz * side, nz = tx * side;  // left normal
-    const int n = steps(len, dx);
-    for (int k = 0; k < layers; ++k)
-      for (int i = 0; i < n; ++i) {
-        const double u = (i + 0.5) * len / n, off = (k + 0.5) * dx;
-        out.push_back({ax + u * tx + off * nx, az + u * tz + off * nz});
-      }
-  }
-}
-
-void arc_layers(const WallShape& w, double dx, int layers, std::vector<Point>& out) {
-  const double a0 = w.start_deg * std::numbers::pi / 180.0, a1 = w.end_deg * std::numbers::pi / 180.0;
-  const double dir = w.side == WallShape::Side::outside ? 1.0 : -1.0;
-  for (int k = 0; k < layers; ++k) {
-    const double r = w.radius + dir * (k + 0.5) * dx;
-    const int n = steps(std::abs(a1 - a0) * r, dx);
+// `layers` rows of particles behind each segment, the first (k + ½) dx from its surface.
+void segment_layers(const WallSegment& s, double dx, int layers, std::vector<Point>& out) {
+  const double ex = s.b[0] - s.a[0], ez = s.b[1] - s.a[1], len = std::hypot(ex, ez);
+  const int n = steps(len, dx);
+  for (int k = 0; k < layers; ++k)
     for (int i = 0; i < n; ++i) {
-      const double a = a0 + (i + 0.5) * (a1 - a0) / n;
-      out.push_back({w.center[0] + r * std::cos(a), w.center[1] + r * std::sin(a)});
+      const double u = (i + 0.5) / n, off = (k + 0.5) * dx;
+      out.push_back({s.a[0] + u * ex + off * s.into[0], s.a[1] + u * ez + off * s.into[1]});
+    }
+}
+
+void arc_layers(const WallArc& arc, double dx, int layers, std::vector<Point>& out) {
+  for (int k = 0; k < layers; ++k) {
+    const double r = arc.radius + arc.into * (k + 0.5) * dx;
+    const int n = steps(std::abs(arc.to - arc.from) * r, dx);
+    for (int i = 0; i < n; ++i) {
+      const Vec2 q = arc.point(arc.from + (i + 0.5) * (arc.to - arc.from) / n, r);
+      out.push_back({q[0], q[1]});
     }
   }
+}
+
+// The wall's particles; a box's floor and lid rows run under its side walls to fill the corners.
+std::vector<Point> wall_particles(const WallShape& w, double dx, int layers) {
+  const WallSurface surface = wall_surface(w, layers * dx);
+  std::vector<Point> pts;
+  for (const WallSegment& s : surface.segments) segment_layers(s, dx, layers, pts);
+  if (surface.arc) arc_layers(*surface.arc, dx, layers, pts);
+  return pts;
 }
 
 void bounding_box(const FluidRegion& r, Vec2& lo, Vec2& hi) {
@@ -177,10 +162,7 @@ void build_particles(const FluidScene& s, const Discretisation& d, Particles& p,
   std::vector<Point> wall;
   std::vector<Vec2> wall_velocity;
   for (const auto& w : s.walls) {
-    std::vector<Point> pts;
-    if (w.shape == WallShape::Shape::box) box_layers(w, dx, layers, pts);
-    else if (w.shape == WallShape::Shape::polyline) polyline_layers(w, dx, layers, pts);
-    else arc_layers(w, dx, layers, pts);
+    const std::vector<Point> pts = wall_particles(w, dx, layers);
     PointHash existing(wall, dx);
     for (const auto& q : pts)
       if (existing.near(wall, q.x, q.z, 0.5 * dx) < 0) wall.push_back(q), wall_velocity.push_back(w.velocity);

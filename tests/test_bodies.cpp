@@ -2,12 +2,14 @@
 // the Bullet side's 2D conventions (signs, planar motion, exact dt), and [[bodies]] scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "bodies/body_shape.hpp"
 #include "bodies/bullet_world.hpp"
 #include "coupling/imposed_motion.hpp"
+#include "sph/geometry.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace keel {
@@ -171,6 +173,52 @@ TEST(BulletWorld, AngleIsContinuousPastHalfATurn) {
   const int k = world.add(shape, BodySpec::Motion::free, 1.0, 0.005, {1.0, 2.0, 0, 0, 0, 10.0});
   for (int i = 0; i < 1000; ++i) world.step(1e-3);
   EXPECT_NEAR(world.state(k).angle, 10.0, 1e-9);
+}
+
+// Bullet's static walls and the wall particles come from one description (sph/wall_geometry):
+// a body on the fluid side of each kind of wall meets the wall at the gap it has to the surface,
+// with the normal pointing away from the wall's particles.
+TEST(BulletWorld, WallsFaceTheFluidLikeTheirParticles) {
+  auto wall = [](WallShape::Shape shape, WallShape::Side side) {
+    WallShape w;
+    w.shape = shape, w.side = side;
+    w.points = {{0, 0}, {1, 0}};
+    w.min = {0, 0}, w.max = {1, 1};
+    w.radius = 0.3;
+    return w;
+  };
+  using S = WallShape::Shape;
+  using Side = WallShape::Side;
+  const struct { WallShape wall; Vec2 body; } cases[] = {
+      {wall(S::polyline, Side::left), {0.5, -0.05}}, {wall(S::polyline, Side::right), {0.5, 0.05}},
+      {wall(S::arc, Side::inside), {0.35, 0}},       {wall(S::arc, Side::outside), {0.25, 0}},
+      {wall(S::box, Side::left), {0.5, 0.05}},       {wall(S::box, Side::left), {0.05, 0.5}},
+      {wall(S::box, Side::left), {0.95, 0.5}}};
+  const double dx = 0.01, radius = 0.03, gap = 0.02;
+  const BodyShape ball(circle(radius));
+  for (const auto& c : cases) {
+    FluidScene s;
+    s.path = "test", s.dx = dx, s.material().c0 = 20, s.domain_min = {-2, -2}, s.domain_max = {2, 2};
+    s.walls = {c.wall};
+    Particles p;
+    build_particles(s, {dx, 1.5 * dx, 3 * dx, 3}, p);
+    BulletWorld world({0.0, 0.0});
+    world.add_walls(s.walls, 3 * dx, 1e-5, 0.05);
+    const int k = world.add(ball, BodySpec::Motion::free, 1.0, 1.0, {c.body[0], c.body[1], 0, 0, 0, 0});
+    std::vector<ContactPoint> found;
+    world.contact_points(k, 0, 2 * gap, found);
+    ASSERT_FALSE(found.empty()) << "wall " << static_cast<int>(c.wall.shape) << " body at " << c.body[0] << ", " << c.body[1];
+    const ContactPoint& q = *std::min_element(found.begin(), found.end(), [](const ContactPoint& a, const ContactPoint& b) {
+      return a.distance < b.distance;
+    });
+    EXPECT_NEAR(q.distance, gap, 1e-3);
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::hypot(p.x[i] - q.point[0], p.z[i] - q.point[1]) < std::hypot(p.x[nearest] - q.point[0], p.z[nearest] - q.point[1]))
+        nearest = i;
+    EXPECT_LT((p.x[nearest] - q.point[0]) * q.normal[0] + (p.z[nearest] - q.point[1]) * q.normal[1], -gap)
+        << "the wall's particles lie behind the surface Bullet sees";
+  }
 }
 
 // [[bodies]] input errors name the file, the key and what was expected.
