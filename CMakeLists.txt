@@ -13,6 +13,10 @@ option(KEEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(KEEL_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -fno-math-errno -fno-trapping-math)
+# Each function and object in its own section, so the linker drops what nothing calls (most of
+# CLI11's and toml++'s header code that keel does not use).
+add_compile_options(-ffunction-sections -fdata-sections)
+add_link_options(-Wl,--gc-sections)
 if(KEEL_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -114,6 +118,14 @@ endif()
 
 add_executable(keel app/main.cpp)
 target_link_libraries(keel PRIVATE keel_app CLI11::CLI11)
+# The layers that run once per run or once per output (reading the scene, the command line,
+# writing files) are built for size: they hold most of the template code of toml++ and CLI11,
+# and no loop over particle pairs. sph/, bodies/ and coupling/ stay at -O3.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(target keel_scene keel_io keel_app keel)
+    target_compile_options(${target} PRIVATE -Os)
+  endforeach()
+endif()
 
 # install: headers under include/keel/<folder>/, the layer libraries, the keel executable, and
 # lib/cmake/keel/ for find_package(keel). bullet_detail.hpp and toml_section.hpp stay out: they
