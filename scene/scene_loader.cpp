@@ -76,7 +76,7 @@ void read_particles(const Section& s, Scene& scene) {
 
 // [fluid] and each [[materials]] table: a name and the Tait equation of state (seed Eq. 13).
 MaterialSpec read_material(const Section& s, std::string fallback_name) {
-  s.allow({"name", "rho0", "c0", "gamma", "background_pressure"});
+  s.allow({"name", "rho0", "c0", "gamma", "background_pressure", "nu"});
   MaterialSpec m;
   m.name = s.text("name", std::move(fallback_name));
   if (m.name.empty()) s.fail("name", "expected a non-empty string");
@@ -84,6 +84,7 @@ MaterialSpec read_material(const Section& s, std::string fallback_name) {
   m.c0 = s.number("c0", kPositive, "m/s");
   m.gamma = s.number("gamma", kAboveOne, "", m.gamma);
   m.background_pressure = s.number("background_pressure", kNonNegative, "Pa", m.background_pressure);
+  m.nu = s.optional_number("nu", kNonNegative, "m^2/s");
   return m;
 }
 
@@ -120,6 +121,20 @@ void read_physics(const Section& s, Scene& scene) {
     scene.density_diffusion = read_effect(*diffusion, "model", "density_diffusion", std::nullopt, true);
   if (const auto shifting = s.optional_section("shifting"))
     scene.shifting = read_effect(*shifting, "model", "shifting", std::nullopt, true);
+}
+
+// A material's own `nu` replaces the `nu` of the scene's viscosity model: a model without one
+// (artificial viscosity, or none) cannot take it.
+void check_material_viscosities(const Section& root, const Scene& scene) {
+  if (scene.viscosity.has("nu")) return;
+  const std::vector<Section> tables = root.sections("materials", 0);
+  const auto fail = [&](const Section& s) {
+    s.fail("nu", "a material's nu needs a [physics.viscosity] model with a nu (laminar, laminar_sps), not " +
+                     (scene.viscosity.empty() ? std::string("none") : "\"" + scene.viscosity.name + "\""));
+  };
+  if (scene.material().nu) fail(root.section("fluid"));
+  for (std::size_t k = 1; k < scene.materials.size(); ++k)
+    if (scene.materials[k].nu) fail(tables[k - 1]);
 }
 
 void read_time(const Section& s, Scene& scene) {
@@ -372,6 +387,7 @@ Scene read_scene(const Section& root, const std::string& file) {
   read_particles(root.section("particles"), scene);
   read_materials(root, scene);
   read_physics(root.section("physics"), scene);
+  check_material_viscosities(root, scene);
   read_time(root.section("time"), scene);
   read_domain(root.section("domain"), scene);
   read_failure(root.section("failure"), scene);

@@ -53,6 +53,8 @@ struct WallShape {
 struct MaterialSpec {
   std::string name = "fluid";
   double rho0 = 1000, c0 = 0, gamma = 7, background_pressure = 0;
+  // its own kinematic viscosity (m²/s) under a laminar viscosity model; none: the model's nu
+  std::optional<double> nu;
 };
 
 inline constexpr Named<WallShape::Shape> kWallShapes[] = {

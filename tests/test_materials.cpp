@@ -92,5 +92,18 @@ TEST(Materials, UnknownOrRepeatedNamesAreRefused) {
   EXPECT_NE(repeated.find("materials[0].name"), std::string::npos) << repeated;
 }
 
+// A material's own nu replaces the viscosity model's, so a model without a nu cannot take one.
+TEST(Materials, ViscosityOfAMaterialNeedsALaminarModel) {
+  const std::string none = error_of({"materials.0.nu=1e-6"});
+  EXPECT_NE(none.find("materials[0].nu"), std::string::npos) << none;
+  EXPECT_NE(none.find("laminar"), std::string::npos) << none;
+  const Scene laminar =
+      load_scene_text(kTwoTanks, "two_tanks.toml", {"materials.0.nu=4e-6", "physics.viscosity={model=\"laminar\", nu=1e-6}"});
+  const Simulation sim(laminar);
+  ASSERT_NE(sim.particles().find("nu"), nullptr) << "materials of different nu carry each particle's";
+  const Simulation same(load_scene_text(kTwoTanks, "two_tanks.toml", {"physics.viscosity={model=\"laminar\", nu=1e-6}"}));
+  EXPECT_EQ(same.particles().find("nu"), nullptr) << "one nu needs no field";
+}
+
 }  // namespace
 }  // namespace keel

@@ -88,6 +88,24 @@ TEST(ViscousFlow, CouetteStartUpWithin1PercentOfSeries) {
   for (std::size_t k = 0; k < e.size(); ++k) EXPECT_LT(e[k], 0.01) << "time " << k;
 }
 
+// Two layers of equal density between the Couette plates, ν = 1e-6 below and 4e-6 above (the
+// upper one a second material with its own nu): at steady state the shear stress is one value,
+// so the profile is piecewise linear with the interface at u = U μ2/(μ1 + μ2) = 0.8 U (0.5 U if
+// the second material's nu were ignored). Measured at L/20, t = 1.5 s: 0.51% of U with the
+// harmonic interface viscosity (2.79% with μ_a + μ_b, 2.79% at t = 3 s too: steady).
+TEST(ViscousFlow, TwoLayerCouetteTakesEachMaterialsViscosity) {
+  const double U = 1.25e-5, u_interface = 0.8 * U;
+  const auto exact = [&](double z, double) {
+    return z < kL / 2 ? u_interface * z / (kL / 2) : u_interface + (U - u_interface) * (z - kL / 2) / (kL / 2);
+  };
+  const std::vector<double> e = errors_at(
+      "couette.toml", {1.5}, U, exact,
+      {"particles.dx=5e-5", "case.t_end=1.5", "materials=[{name=\"oil\", rho0=1000.0, c0=1.25e-3, nu=4e-6}]",
+       "fluid_regions=[{shape=\"rectangle\", min=[0.0, 0.0], max=[5e-4, 5e-4]}, "
+       "{shape=\"rectangle\", min=[0.0, 5e-4], max=[5e-4, 1e-3], material=\"oil\"}]"});
+  EXPECT_LT(e[0], 0.01);
+}
+
 // ---- Taylor-Green vortex and lid-driven cavity (cases/taylor_green.toml, lid_driven_cavity.toml)
 
 // The decay rate of the kinetic energy, −d ln E/dt, by a least-squares line through ln E sampled

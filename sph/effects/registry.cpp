@@ -41,6 +41,28 @@ ParamSpec number(std::string name, std::string unit, std::string meaning, double
   return number_param(std::move(name), std::move(unit), std::move(meaning), fallback, lo);
 }
 
+// Each material's kinematic viscosity: its own `nu`, else the viscosity model's.
+std::vector<double> material_nu(const Build& b) {
+  std::vector<double> nu;
+  for (const MaterialSpec& m : b.s.materials) nu.push_back(m.nu.value_or(b.c["nu"]));
+  return nu;
+}
+
+LaminarViscosity laminar_viscosity(const Build& b) {
+  const std::vector<double> nu = material_nu(b);
+  return LaminarViscosity{*std::max_element(nu.begin(), nu.end())};
+}
+
+// Materials of different ν: each particle's ν in the field "nu", which the Morris term reads
+// (walls and bodies have the ν of the fluid they hold).
+void add_material_viscosity(const Build& b, Particles& p) {
+  const std::vector<double> nu = material_nu(b);
+  if (std::all_of(nu.begin(), nu.end(), [&](double v) { return v == nu.front(); })) return;
+  const double* mat = b.fp.materials(p);
+  const std::size_t k = p.add_field("nu");
+  for (std::size_t i = 0; i < p.size(); ++i) p.fields[k][i] = nu[static_cast<std::size_t>(mat[i])];
+}
+
 const Rows<AnyKernel> kernels = {
     {{"kernel", "wendland_c2", "Wendland (1995) C2, support 2h", {}, {}, {}},
      [](const Build& b) { return WendlandC2(b.fp.h); }},
@@ -59,19 +81,22 @@ const Rows<AnyViscosity> viscosities = {
        return ArtificialViscosity{b.c["alpha"], b.c["beta"], b.fp.h, 0.01 * b.fp.h * b.fp.h};
      }},
     {{"viscosity", "laminar", "laminar viscosity, Morris, Fox & Zhu (1997); no-slip at walls and bodies",
-      {number_param("nu", "m^2/s", "kinematic viscosity", std::nullopt, 0, true)}, {"vx_noslip", "vz_noslip"}, {}},
-     [](const Build& b) { return LaminarViscosity{b.c["nu"]}; }},
+      {number_param("nu", "m^2/s", "kinematic viscosity (of every material without its own nu)", std::nullopt, 0, true)},
+      {"vx_noslip", "vz_noslip"}, {}},
+     [](const Build& b) { return laminar_viscosity(b); },
+     [](const Build& b, Particles& p, PrePasses&) { add_material_viscosity(b, p); }},
     {{"viscosity", "laminar_sps",
       "laminar viscosity plus the Smagorinsky SPS stress of Dalrymple & Rogers (2006), as SPHYSICS/DualSPHysics, "
       "filter width dx; no-slip at walls and bodies",
-      {number_param("nu", "m^2/s", "kinematic viscosity", std::nullopt, 0, true),
+      {number_param("nu", "m^2/s", "kinematic viscosity (of every material without its own nu)", std::nullopt, 0, true),
        number("cs", "", "Smagorinsky constant C_s: eddy viscosity nu_t = (C_s dx)^2 sqrt(2 S:S), S the strain rate",
               0.12, 0),
        number("ci", "", "isotropic constant C_I: SPS energy C_I dx^2 (2 S:S) on the stress diagonal", 0.0066, 0)},
       {"vx_noslip", "vz_noslip", "nu_t", "tau_rho2_xx", "tau_rho2_xz", "tau_rho2_zz"}, {}},
-     [](const Build& b) { return LaminarSps{LaminarViscosity{b.c["nu"]}}; },
+     [](const Build& b) { return LaminarSps{laminar_viscosity(b)}; },
      // its SPS stress pass: nu_t and tau/rho^2 (sph/effects/laminar_sps.hpp)
      [](const Build& b, Particles& p, PrePasses& passes) {
+       add_material_viscosity(b, p);
        const std::size_t first = p.add_field("nu_t", kWork);
        for (const char* name : {"tau_rho2_xx", "tau_rho2_xz", "tau_rho2_zz"}) p.add_field(name, kWork);
        const SpsConstants c = sps_constants(b.c["cs"], b.c["ci"], b.s.dx);
