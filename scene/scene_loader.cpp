@@ -3,9 +3,13 @@
 // (scene/toml_section.hpp): a typo is reported as an unknown key, never replaced by a default.
 #include "scene/scene_loader.hpp"
 
-#include "scene/toml_section.hpp"
+#include "bodies/body_shape.hpp"
 #include "scene/effects.hpp"
+#include "scene/shapes.hpp"
+#include "scene/toml_section.hpp"
+#include "sph/discretisation.hpp"
 #include "sph/effects/registry.hpp"
+#include "sph/geometry.hpp"
 
 #include <toml++/toml.h>
 
@@ -30,6 +34,22 @@ using namespace toml_schema;
 constexpr Range kHOverDx{"a number in [1, 3]", [](double v) { return v >= 1 && v <= 3; }};
 constexpr Range kCfl{"a number in (0, 1]", [](double v) { return v > 0 && v <= 1; }};
 constexpr Range kSigma{"the integer 1 or 2", [](double v) { return v == 1 || v == 2; }};
+// Physical ranges: wide enough for any liquid or gas a WCSPH scene models (c0 is a numerical
+// sound speed, ten times the flow's), narrow enough that a typo of exponent is refused at load
+// rather than blowing up at step 1.
+constexpr Range kDensity{"a number in [0.01, 1e5]", [](double v) { return v >= 0.01 && v <= 1e5; }};
+constexpr Range kSoundSpeed{"a number in (0, 1e5]", [](double v) { return v > 0 && v <= 1e5; }};
+constexpr Range kGamma{"a number in (1, 20]", [](double v) { return v > 1 && v <= 20; }};
+constexpr double kMaxGravity = 1000;  // m/s^2, about 100 g
+constexpr Range kAngle{"a number in [-720, 720]", [](double v) { return v >= -720 && v <= 720; }};
+
+// The columns app/run.cpp writes to series.csv before the probes' (a probe takes its name as
+// its column), and the files of bodies/ besides <name>.csv and <name>_surface.csv.
+constexpr std::string_view kSeriesColumns[] = {"t", "dt", "kinetic_energy", "potential_energy", "compression_energy",
+                                  "fluid_mass", "body_kinetic_energy", "body_potential_energy",
+                                  "fluid_work_on_bodies", "contact_loss"};
+constexpr std::string_view kBodyFiles[] = {"contacts"};
+constexpr std::string_view kSurfaceSuffix = "_surface";
 
 // The effect of `family` that `key` names in `s` (rows: sph/effects/registry.cpp and
 // coupling/), with its parameters, which sit beside the name in the same table when the family
@@ -80,9 +100,9 @@ MaterialSpec read_material(const Section& s, std::string fallback_name) {
   MaterialSpec m;
   m.name = s.text("name", std::move(fallback_name));
   if (m.name.empty()) s.fail("name", "expected a non-empty string");
-  m.rho0 = s.number("rho0", kPositive, "kg/m^3", m.rho0);
-  m.c0 = s.number("c0", kPositive, "m/s");
-  m.gamma = s.number("gamma", kAboveOne, "", m.gamma);
+  m.rho0 = s.number("rho0", kDensity, "kg/m^3", m.rho0);
+  m.c0 = s.number("c0", kSoundSpeed, "m/s");
+  m.gamma = s.number("gamma", kGamma, "", m.gamma);
   m.background_pressure = s.number("background_pressure", kNonNegative, "Pa", m.background_pressure);
   return m;
 }
@@ -112,6 +132,8 @@ int region_material(const Section& s, const Scene& scene) {
 void read_physics(const Section& s, Scene& scene) {
   s.allow({"gravity", "sigma", "boundary", "viscosity", "density_diffusion", "shifting"});
   scene.gravity = s.pair("gravity", "m/s^2", scene.gravity);
+  if (std::abs(scene.gravity[0]) > kMaxGravity || std::abs(scene.gravity[1]) > kMaxGravity)
+    s.fail("gravity", "expected components in [-1000, 1000] (m/s^2, about 100 g)");
   scene.sigma = s.integer("sigma", kSigma, scene.sigma);
   scene.boundary = read_effect(s, "boundary", "boundary", scene.boundary.name);
   if (const auto viscosity = s.optional_section("viscosity"))
@@ -163,17 +185,29 @@ WallShape read_wall(const Section& s) {
   } else if (wall.shape == WallShape::Shape::polyline) {
     s.allow({"shape", "points", "side", "velocity"});
     wall.points = s.pairs("points", 2, "m");
+    for (std::size_t k = 0; k + 1 < wall.points.size(); ++k)
+      if (wall.points[k] == wall.points[k + 1])
+        s.fail("points", "expected distinct consecutive points; points " + std::to_string(k) + " and " +
+                             std::to_string(k + 1) + " are both " + format(wall.points[k]) + " (a segment of zero length)");
     wall.side = s.choice("side", kPolylineSides, WallShape::Side::left);
   } else {
     s.allow({"shape", "center", "radius", "start_deg", "end_deg", "side", "velocity"});
     wall.center = s.pair("center", "m");
     wall.radius = s.number("radius", kPositive, "m");
-    wall.start_deg = s.number("start_deg", kAnyNumber, "deg", wall.start_deg);
-    wall.end_deg = s.number("end_deg", kAnyNumber, "deg", wall.end_deg);
+    wall.start_deg = s.number("start_deg", kAngle, "deg", wall.start_deg);
+    wall.end_deg = s.number("end_deg", kAngle, "deg", wall.end_deg);
     wall.side = s.choice("side", kArcSides, WallShape::Side::inside);
   }
   wall.velocity = s.pair("velocity", "m/s", wall.velocity);
   return wall;
+}
+
+// A polygon's outline: of non-zero area and simple (no two edges crossing).
+void check_polygon(const Section& s, const std::vector<Vec2>& points) {
+  if (!(shapes::polygon_area(points) > 0)) s.fail("points", "expected a polygon of non-zero area");
+  if (const auto edges = shapes::crossing_edges(points))
+    s.fail("points", "expected a simple polygon, but it is self-crossing: edges " + std::to_string(edges->first) +
+                         " and " + std::to_string(edges->second) + " cross (edge k runs from point k to point k + 1)");
 }
 
 FluidRegion read_fluid_region(const Section& s) {
@@ -185,33 +219,79 @@ FluidRegion read_fluid_region(const Section& s) {
   } else {
     s.allow({"shape", "points", "surface", "material"});
     region.points = s.pairs("points", 3, "m");
+    check_polygon(s, region.points);
   }
   region.surface = s.optional_number("surface", kAnyNumber, "m");
   return region;
 }
 
-// Lower-left and upper-right corners of the region's bounding box.
-std::pair<Vec2, Vec2> bounding_box(const FluidRegion& region) {
-  if (region.shape == FluidRegion::Shape::rectangle) return {region.min, region.max};
-  Vec2 min = region.points.front(), max = min;
-  for (const Vec2& p : region.points) {
-    for (int axis = 0; axis < 2; ++axis) {
-      min[axis] = std::min(min[axis], p[axis]);
-      max[axis] = std::max(max[axis], p[axis]);
-    }
-  }
-  return {min, max};
+std::string number_text(double v) {
+  std::ostringstream text;
+  text << v;
+  return text.str();
 }
 
-// Particles seeded outside the domain would be lost at once, so refuse such regions.
-void check_inside_domain(const Section& s, const FluidRegion& region, const Scene& scene) {
-  const auto [min, max] = bounding_box(region);
-  const bool inside = min[0] >= scene.domain_min[0] && min[1] >= scene.domain_min[1] &&
-                      max[0] <= scene.domain_max[0] && max[1] <= scene.domain_max[1];
-  if (!inside)
+// Geometry outside the domain would be lost at once (fluid), or never reached (a wall, a probe).
+void check_inside_domain(const Section& s, const shapes::Box& box, const Scene& scene) {
+  if (!shapes::Box{scene.domain_min, scene.domain_max}.contains(box))
     s.fail_here("expected to lie inside the domain " + format(scene.domain_min) + " to " +
-                format(scene.domain_max) + ", but its bounding box is " + format(min) + " to " +
-                format(max));
+                format(scene.domain_max) + ", but its bounding box is " + format(box.min) + " to " +
+                format(box.max));
+}
+
+// A point key (a probe's position) inside the domain.
+void check_point_in_domain(const Section& s, std::string_view key, const Vec2& point, const Scene& scene) {
+  if (!shapes::Box{scene.domain_min, scene.domain_max}.contains({point, point}))
+    s.fail(key, "expected a point inside the domain " + format(scene.domain_min) + " to " + format(scene.domain_max));
+}
+
+// A region narrower than dx holds a particle or none depending on rounding, and its mass is
+// wrong either way.
+void check_region_size(const Section& s, const shapes::Box& box, double dx) {
+  const double width = box.max[0] - box.min[0], height = box.max[1] - box.min[1];
+  if (width < dx || height < dx)
+    s.fail_here("expected a region at least particles.dx = " + number_text(dx) + " m wide and high; it is " +
+                number_text(width) + " m by " + number_text(height) + " m");
+}
+
+// The lattice puts round(W / dx) particles across a width W, each dx apart from half a dx inside
+// the low edge: when W / dx rounds up by more than a quarter, the last column sits closer than
+// 0.75 dx to the first particles of a box wall at the high edge (as sph/geometry.cpp tests).
+// Refused here with what to change; other walls are left to that test.
+void check_region_lattice(const Section& s, const FluidRegion& r, const Scene& scene) {
+  if (r.shape != FluidRegion::Shape::rectangle) return;
+  const double dx = scene.dx;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double length = r.max[axis] - r.min[axis];
+    const double n = std::max(1.0, std::round(length / dx)), last = r.min[axis] + (n - 0.5) * dx;
+    for (const WallShape& w : scene.walls) {
+      const bool side = w.shape == WallShape::Shape::box && (axis == 0 || !w.open_top);
+      if (!side || w.max[axis] < r.max[axis] - 1e-9 * dx || w.max[axis] >= last + 0.25 * dx) continue;
+      s.fail("max", "the lattice of particles.dx = " + number_text(dx) + " m does not fit the region's " +
+                        (axis == 0 ? "width " : "height ") + number_text(length) + " m: its " + number_text(n) +
+                        " particles overshoot its edge by " + number_text(n * dx - length) +
+                        " m, closer than 0.75 dx to the wall there; move the edge to " +
+                        number_text(r.min[axis] + (n - 1) * dx) + " m, or choose a dx that divides " +
+                        number_text(length) + " m (e.g. " + number_text(length / n) + ")");
+    }
+  }
+}
+
+shapes::InsideTest region_inside(const FluidRegion& r) {
+  if (r.shape == FluidRegion::Shape::rectangle)
+    return [&r](double x, double z) { return x > r.min[0] && x < r.max[0] && z > r.min[1] && z < r.max[1]; };
+  return [&r](double x, double z) { return inside_polygon(r.points, x, z); };
+}
+
+// Overlapping regions would seed the shared area twice (double the fluid there).
+void check_regions_apart(const Section& s, const Scene& scene) {
+  const FluidRegion& region = scene.fluid.back();
+  for (std::size_t k = 0; k + 1 < scene.fluid.size(); ++k) {
+    const FluidRegion& other = scene.fluid[k];
+    if (shapes::overlap(shapes::region_box(region), region_inside(region), shapes::region_box(other), region_inside(other)))
+      s.fail_here("expected fluid regions that do not overlap; it overlaps fluid_regions[" + std::to_string(k) +
+                  "], which would seed the shared area twice");
+  }
 }
 
 // "t,vx,vz[,omega]" (velocity) or "t,x,z[,angle]" (displacement from the start, angle in
@@ -252,8 +332,9 @@ void read_motion_file(const Section& s, const std::string& scene_file, BodySpec&
 
 BodySpec read_body(const Section& s, const std::string& scene_file) {
   BodySpec body;
-  body.name = s.text("name");
-  if (body.name.empty()) s.fail("name", "expected a non-empty string");
+  body.name = s.output_name("name", kBodyFiles);
+  if (body.name.ends_with(kSurfaceSuffix))
+    s.fail("name", "expected a name not ending in \"_surface\" (bodies/<name>_surface.csv holds a body's surface pressure)");
   body.shape = s.choice("shape", kBodyShapes);
   body.motion = s.choice("motion", kBodyMotions, body.motion);
   if (body.shape == BodySpec::Shape::circle) {
@@ -265,8 +346,9 @@ BodySpec read_body(const Section& s, const std::string& scene_file) {
     s.allow({"name", "shape", "points", "density", "mass", "angle", "velocity", "omega", "motion", "motion_file",
              "surface_pressure"});
     body.points = s.pairs("points", 3, "m");
+    check_polygon(s, body.points);
   }
-  body.density = s.optional_number("density", kPositive, "kg/m^3");
+  body.density = s.optional_number("density", kDensity, "kg/m^3");
   body.mass = s.optional_number("mass", kPositive, "kg per metre of depth");
   if (body.density && body.mass) s.fail("mass", "expected either density or mass, not both");
   if (body.motion == BodySpec::Motion::free && !body.density && !body.mass)
@@ -283,7 +365,7 @@ BodySpec read_body(const Section& s, const std::string& scene_file) {
 
 Probe read_probe(const Section& s) {
   Probe probe;
-  probe.name = s.text("name");
+  probe.name = s.output_name("name", kSeriesColumns);
   probe.type = s.choice("type", kProbeTypes);
   if (probe.type == Probe::Type::pressure) {
     s.allow({"name", "type", "position", "method", "body"});
@@ -305,14 +387,22 @@ Probe read_probe(const Section& s) {
 }
 
 void read_walls(const Section& root, Scene& scene) {
-  for (const Section& s : root.sections("walls", 0)) scene.walls.push_back(read_wall(s));
+  for (const Section& s : root.sections("walls", 0)) {
+    scene.walls.push_back(read_wall(s));
+    check_inside_domain(s, shapes::wall_box(scene.walls.back()), scene);
+  }
 }
 
 void read_fluid_regions(const Section& root, Scene& scene) {
   for (const Section& s : root.sections("fluid_regions", 0)) {
     scene.fluid.push_back(read_fluid_region(s));
-    scene.fluid.back().material = region_material(s, scene);
-    check_inside_domain(s, scene.fluid.back(), scene);
+    FluidRegion& region = scene.fluid.back();
+    region.material = region_material(s, scene);
+    const shapes::Box box = shapes::region_box(region);
+    check_inside_domain(s, box, scene);
+    check_region_size(s, box, scene.dx);
+    check_region_lattice(s, region, scene);
+    check_regions_apart(s, scene);
   }
 }
 
@@ -334,32 +424,98 @@ int probe_body(const Section& s, const Scene& scene) {
   s.fail("body", "expected the name of a body; the scene's bodies: " + (names.empty() ? "none" : join(names, true)));
 }
 
-// Probe names label output columns, so they must be unique and non-empty.
+// A height gauge scans its vertical line from the top of the domain down to the first fluid; on
+// the side of a box wall, or inside its particle layers, it would read the wall, not the water.
+void check_gauge_clear_of_walls(const Section& s, double x, const Scene& scene) {
+  const Discretisation d = discretise(scene);
+  const double layers = d.wall_layers * d.dx;
+  for (std::size_t k = 0; k < scene.walls.size(); ++k) {
+    const WallShape& w = scene.walls[k];
+    if (w.shape != WallShape::Shape::box) continue;
+    const bool on_left = x >= w.min[0] - layers && x <= w.min[0] + 0.5 * d.dx;
+    const bool on_right = x >= w.max[0] - 0.5 * d.dx && x <= w.max[0] + layers;
+    if (on_left || on_right)
+      s.fail("x", "expected a gauge clear of the walls: it lies on the side of walls[" + std::to_string(k) +
+                      "] at x = " + number_text(on_left ? w.min[0] : w.max[0]) + " m (within half a dx inside it or its " +
+                      std::to_string(d.wall_layers) + " particle layers outside), where its column reads the wall");
+  }
+}
+
+// Probes outside the domain read nothing (0); a zero-length segment has no normal to integrate on.
+void check_probe_place(const Section& s, const Probe& probe, const Scene& scene) {
+  const Vec2 lo = scene.domain_min, hi = scene.domain_max;
+  switch (probe.type) {
+    case Probe::Type::pressure: check_point_in_domain(s, "position", probe.position, scene); break;
+    case Probe::Type::height:
+      if (probe.x < lo[0] || probe.x > hi[0])
+        s.fail("x", "expected a gauge inside the domain, x in [" + number_text(lo[0]) + ", " + number_text(hi[0]) + "] m");
+      check_gauge_clear_of_walls(s, probe.x, scene);
+      break;
+    case Probe::Type::front:
+      if (probe.z < lo[1] || probe.z > hi[1])
+        s.fail("z", "expected a scan line inside the domain, z in [" + number_text(lo[1]) + ", " + number_text(hi[1]) + "] m");
+      break;
+    case Probe::Type::wall_pressure:
+      check_point_in_domain(s, "from", probe.from, scene);
+      check_point_in_domain(s, "to", probe.to, scene);
+      if (probe.from == probe.to) s.fail("to", "expected a segment of non-zero length: to equals from");
+      break;
+  }
+}
+
+// Probe names label output columns, so they must be unique.
 void read_probes(const Section& root, Scene& scene) {
   std::map<std::string, std::string> first_use;  // name → the probe that took it
   for (const Section& s : root.sections("probes", 0)) {
     Probe probe = read_probe(s);
     probe.body = probe_body(s, scene);
-    if (probe.name.empty()) s.fail("name", "expected a non-empty string");
     const auto [taken, fresh] = first_use.emplace(probe.name, s.name());
     if (!fresh) s.fail("name", "expected a unique name; " + taken->second + " already uses it");
+    check_probe_place(s, probe, scene);
     scene.probes.push_back(std::move(probe));
   }
 }
 
-// Body names label output files, so they must be unique; bodies start inside the domain.
+shapes::Box body_box(const BodyShape& shape) {
+  if (!shape.is_circle()) return shapes::points_box(shape.outline());
+  const Vec2 c = shape.centroid();
+  const double r = shape.radius();
+  return {{c[0] - r, c[1] - r}, {c[0] + r, c[1] + r}};
+}
+
+// A body thinner than the kernel support gets fewer boundary layers than a fluid particle at its
+// surface needs, so the fluid sees through it. Its thickness: 2 area / perimeter (a plate's
+// thickness; a circle's diameter is taken instead).
+void check_body_thickness(const Section& s, const BodyShape& shape, const Scene& scene) {
+  const Discretisation d = discretise(scene);
+  const double thickness = shape.is_circle() ? 2 * shape.radius()
+                                             : 2 * shape.area() / shapes::path_length(shape.outline(), true);
+  if (thickness < d.support)
+    s.fail_here("expected a body at least as thick as the kernel support, " + number_text(d.support) + " m (" +
+                std::to_string(d.wall_layers) + " particle layers of dx = " + number_text(d.dx) +
+                " m); it is about " + number_text(thickness) + " m thick (2 area / perimeter): thicken it or refine particles.dx");
+}
+
+// Body names label output files, so they must be unique; bodies start inside the domain, thick
+// enough for their boundary layers, and apart (overlapping bodies are pushed apart by Bullet in
+// the first step).
 void read_bodies(const Section& root, Scene& scene) {
   std::map<std::string, std::string> first_use;
+  std::vector<BodyShape> placed;
   for (const Section& s : root.sections("bodies", 0)) {
     BodySpec body = read_body(s, scene.path);
     const auto [taken, fresh] = first_use.emplace(body.name, s.name());
     if (!fresh) s.fail("name", "expected a unique name; " + taken->second + " already uses it");
-    FluidRegion box;  // the body's bounding box, checked like a fluid region
-    box.shape = FluidRegion::Shape::polygon;
-    box.points = body.shape == BodySpec::Shape::polygon ? body.points
-                                         : std::vector<Vec2>{{body.center[0] - body.radius, body.center[1] - body.radius},
-                                                             {body.center[0] + body.radius, body.center[1] + body.radius}};
-    check_inside_domain(s, box, scene);
+    const BodyShape shape(body);
+    check_inside_domain(s, body_box(shape), scene);
+    check_body_thickness(s, shape, scene);
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+      const BodyShape& other = placed[k];
+      if (shapes::overlap(body_box(shape), [&shape](double x, double z) { return shape.inside(x, z); },
+                          body_box(other), [&other](double x, double z) { return other.inside(x, z); }))
+        s.fail_here("expected bodies that do not overlap at t = 0; it overlaps bodies[" + std::to_string(k) + "]");
+    }
+    placed.push_back(shape);
     scene.bodies.push_back(std::move(body));
   }
 }
@@ -381,7 +537,8 @@ Scene read_scene(const Section& root, const std::string& file) {
   scene.path = file;
   read_bodies(root, scene);
   if (scene.fluid.empty() && scene.bodies.empty())
-    root.fail("fluid_regions", "required key is missing; expected at least 1 [[fluid_regions]] table(s) (or a body)");
+    root.fail("fluid_regions", std::string(root.has("fluid_regions") ? "is empty" : "required key is missing") +
+                                   "; expected at least 1 [[fluid_regions]] table (or a body)");
   if (const auto contact = root.optional_section("contact")) read_contact(*contact, scene);
   if (const auto flow = root.optional_section("initial_flow"))
     scene.initial_flow = read_effect(*flow, "model", "initial_flow", std::nullopt, true);
@@ -452,6 +609,7 @@ std::vector<std::string> split_key(const std::string& key) {
 void apply_override(toml::table& document, const std::string& spec, const std::string& file) {
   const std::size_t equals = spec.find('=');
   if (equals == std::string::npos || equals == 0) bad_override(file, spec, "expected dotted.key=VALUE");
+  check_nesting(spec, file + ": --set");
   toml::table value = parse_override_value(spec.substr(equals + 1), spec, file);
   const std::vector<std::string> segments = split_key(spec.substr(0, equals));
   toml::node* target = &document;

@@ -28,11 +28,11 @@ std::string render(const toml::node& node) {
   return text.size() > kMaxChars ? text.substr(0, kMaxChars) + "..." : text;
 }
 
-// Where a node came from: its line in the file, or the --set override that made it.
+// Where a node came from: its line in the file, or the --set override that made it. Every
+// parsed node has a line; one without was made by an override (a table of a --set key's path).
 std::string origin(const toml::node& node) {
   const toml::source_region& source = node.source();
-  if (source.path && *source.path == kOverrideSource) return " (from --set)";
-  if (source.begin.line == 0) return "";
+  if (source.begin.line == 0 || (source.path && *source.path == kOverrideSource)) return " (from --set)";
   return " (line " + std::to_string(source.begin.line) + ")";
 }
 
@@ -95,7 +95,36 @@ std::string read_text_file(const std::string& path, std::string_view what) {
   return text.str();
 }
 
+// Counts, outside strings and comments, the dots of each run between = , [ ] { } and line ends
+// (a float's dot counts once, harmlessly) and the depth of open brackets.
+void check_nesting(const std::string& text, const std::string& name) {
+  int line = 1, dots = 0, depth = 0;
+  char quote = 0;  // the open string's quote character
+  bool comment = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') ++line, dots = 0, comment = false;  // a string may span lines ("""...""")
+    if (comment) continue;
+    if (quote) {
+      if (c == '\\' && quote == '"') ++k;  // an escape in a basic string
+      else if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    else if (c == '#') comment = true;
+    else if (c == '.') ++dots;
+    else if (c == '[' || c == '{') ++depth, dots = 0;
+    else if (c == ']' || c == '}') --depth, dots = 0;
+    else if (c == '=' || c == ',') dots = 0;
+    if (dots >= kMaxNesting || depth > kMaxNesting)
+      throw SceneError(name + ":" + std::to_string(line) + ": refused before parsing: a dotted key of more than " +
+                       std::to_string(kMaxNesting) + " segments or values nested more than " +
+                       std::to_string(kMaxNesting) + " deep");
+  }
+}
+
 toml::table parse_document(const std::string& text, const std::string& name) {
+  check_nesting(text, name);
   try {
     return toml::parse(text, name);
   } catch (const toml::parse_error& error) {

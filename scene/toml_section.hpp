@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
@@ -67,7 +68,13 @@ std::optional<double> finite_number(const toml::node& node);
 // The whole file; "PATH: cannot read WHAT: reason" if it cannot be read.
 std::string read_text_file(const std::string& path, std::string_view what);
 
-// The document in `text`; malformed TOML is "name:line:column: malformed TOML: ...".
+// toml++ recurses once per dotted-key segment and per nested array or inline table, so deep
+// nesting overflows its stack: `text` is refused before parsing ("name:line: refused ...") if it
+// holds a key of kMaxNesting or more segments or values nested deeper than kMaxNesting.
+constexpr int kMaxNesting = 64;
+void check_nesting(const std::string& text, const std::string& name);
+
+// The document in `text` (checked by check_nesting); malformed TOML is "name:line:column: malformed TOML: ...".
 toml::table parse_document(const std::string& text, const std::string& name);
 
 // One TOML table, known by its dotted name (e.g. "walls[2]"; "" for the root).
@@ -119,6 +126,20 @@ class Section {
     return string_value(key, fallback, "a string");
   }
 
+  // A name keel turns into a file or column name: letters, digits, '_' and '-' only (no path
+  // separator, no CSV delimiter), and none of the names keel writes itself (`reserved`).
+  template <class Range>
+  std::string output_name(std::string_view key, const Range& reserved) const {
+    const std::string value = text(key);
+    const bool safe = !value.empty() && std::all_of(value.begin(), value.end(), [](unsigned char c) {
+      return std::isalnum(c) || c == '_' || c == '-';
+    });
+    if (!safe) fail(key, "expected a non-empty name of letters, digits, '_' and '-' (it names an output file or column)");
+    if (std::find(std::begin(reserved), std::end(reserved), value) != std::end(reserved))
+      fail(key, "expected a name keel does not use itself; reserved: " + join(reserved, true));
+    return value;
+  }
+
   std::string choice(std::string_view key, Names options,
                      std::optional<std::string> fallback = std::nullopt) const {
     return choose(key, options, std::move(fallback));
@@ -161,7 +182,7 @@ class Section {
     if (!node) return *fallback;
     if (!node->is_array()) fail(key, mismatch(*node, expected));
     const std::optional<Vec2> value = to_pair(*node);
-    if (!value) fail(key, "expected " + expected);
+    if (!value) fail(key, "expected " + expected + not_finite(*node));
     return *value;
   }
 
@@ -175,7 +196,7 @@ class Section {
     std::vector<Vec2> points;
     for (const toml::node& element : *array) {
       const std::optional<Vec2> point = to_pair(element);
-      if (!point) fail(key, "expected " + expected);
+      if (!point) fail(key, "expected " + expected + not_finite(element));
       points.push_back(*point);
     }
     return points;
@@ -275,6 +296,16 @@ class Section {
     if (!node) return *fallback;
     if (!node->is_string()) fail(key, mismatch(*node, expected));
     return node->as_string()->get();
+  }
+
+  // "; inf is not a finite number" when a pair's element is inf or nan, else "".
+  static std::string not_finite(const toml::node& pair) {
+    const toml::array* array = pair.as_array();
+    if (!array) return "";
+    for (const toml::node& element : *array)
+      if (element.is_floating_point() && !finite_number(element))
+        return "; " + toml_text(element) + " is not a finite number";
+    return "";
   }
 
   static std::optional<Vec2> to_pair(const toml::node& node) {

@@ -33,12 +33,14 @@ TEST(Cli, MissingKey) { expect_bad_input("missing", "c0 = 20.0", "", {"fluid.c0"
 TEST(Cli, WrongType) { expect_bad_input("type", "dx = 0.00142875", "dx = \"fine\"", {"particles.dx", "number"}); }
 TEST(Cli, NegativeSpacing) { expect_bad_input("dx", "dx = 0.00142875", "dx = -0.001", {"particles.dx", "positive"}); }
 TEST(Cli, SmoothingLengthOutOfRange) { expect_bad_input("h", "h_over_dx = 1.5", "h_over_dx = 4", {"particles.h_over_dx", "[1, 3]"}); }
-TEST(Cli, NonPositiveSoundSpeed) { expect_bad_input("c0", "c0 = 20.0", "c0 = 0", {"fluid.c0", "positive"}); }
+TEST(Cli, NonPositiveSoundSpeed) { expect_bad_input("c0", "c0 = 20.0", "c0 = 0", {"fluid.c0", "(0, 1e5]"}); }
 TEST(Cli, FluidOverlappingWall) {
   expect_bad_input("overlap", "min = [0.0, 0.0]\nmax = [0.05715", "min = [-0.01, 0.0]\nmax = [0.05715",
                    {"fluid_regions[0]", "overlaps a wall"});
 }
-TEST(Cli, FluidOutsideDomain) { expect_bad_input("outside", "max = [0.42, 0.2]", "max = [0.42, 0.1]", {"fluid_regions[0]", "domain"}); }
+TEST(Cli, FluidOutsideDomain) {
+  expect_bad_input("outside", "max = [0.05715, 0.1143]", "max = [0.05715, 0.3]", {"fluid_regions[0]", "domain"});
+}
 TEST(Cli, UnknownKernel) { expect_bad_input("kernel", "\"wendland_c2\"", "\"wendland\"", {"particles.kernel", "cubic_spline"}); }
 TEST(Cli, MalformedToml) { expect_bad_input("toml", "[particles]", "[particles", {"scene.toml:10:", "malformed TOML"}); }
 

@@ -122,7 +122,7 @@ TEST(SceneLoader, OmittedOptionalKeysTakeDefaults) {
 }
 
 TEST(SceneLoader, IntegerAcceptedWhereNumberExpected) {
-  EXPECT_DOUBLE_EQ(load_scene_text(edited("dx = 0.01", "dx = 1"), "test.toml").dx, 1.0);
+  EXPECT_DOUBLE_EQ(load_scene_text(edited("t_end = 1.0", "t_end = 1"), "test.toml").t_end, 1.0);
 }
 
 TEST(SceneLoader, OverrideChangesValue) {
@@ -172,7 +172,7 @@ TEST(SceneLoader, KeyOfAnotherWallShapeIsUnknown) {
 
 TEST(SceneLoader, MissingRequiredKey) {
   expect_mentions(error_of(edited("c0 = 20.0\n", "")),
-                  {"test.toml", "fluid.c0", "missing", "positive number (m/s)"});
+                  {"test.toml", "fluid.c0", "missing", "in (0, 1e5] (m/s)"});
   expect_mentions(error_of(kMinimal + "[physics.viscosity]\nalpha = 0.1\n"),
                   {"test.toml", "physics.viscosity.model", "missing", "\"artificial\""});
 }
@@ -206,9 +206,13 @@ TEST(SceneLoader, NonPhysicalValues) {
       {"particles.dx=-0.01", "particles.dx", "positive number"},
       {"particles.h_over_dx=0.9", "particles.h_over_dx", "in [1, 3]"},
       {"particles.h_over_dx=3.1", "particles.h_over_dx", "in [1, 3]"},
-      {"fluid.c0=0", "fluid.c0", "positive number"},
-      {"fluid.rho0=0", "fluid.rho0", "positive number"},
-      {"fluid.gamma=1", "fluid.gamma", "> 1"},
+      {"fluid.c0=0", "fluid.c0", "in (0, 1e5]"},
+      {"fluid.c0=1e300", "fluid.c0", "in (0, 1e5]"},
+      {"fluid.rho0=0", "fluid.rho0", "in [0.01, 1e5]"},
+      {"fluid.rho0=1e-300", "fluid.rho0", "in [0.01, 1e5]"},
+      {"fluid.gamma=1", "fluid.gamma", "in (1, 20]"},
+      {"fluid.gamma=1e300", "fluid.gamma", "in (1, 20]"},
+      {"physics.gravity=[0, -1e300]", "physics.gravity", "[-1000, 1000]"},
       {"time.cfl=0", "time.cfl", "in (0, 1]"},
       {"time.cfl=1.01", "time.cfl", "in (0, 1]"},
       {"time.dt=0", "time.dt", "positive number"},
@@ -255,6 +259,128 @@ TEST(SceneLoader, MissingFileIsReported) {
 
 TEST(SceneLoader, MalformedTomlReportsLine) {
   expect_mentions(error_of(edited("dx = 0.01", "dx = = 0.01")), {"test.toml:4:", "malformed TOML"});
+}
+
+// ---- hostile input: names, nesting, geometry (docs/robustness.md) ----
+
+const std::string kBody = "[[bodies]]\nname = \"ball\"\nshape = \"circle\"\ncenter = [0.7, 0.7]\nradius = 0.05\ndensity = 500.0\n";
+
+TEST(SceneLoader, ProbeNamesAreSafeUniqueColumnNames) {
+  const std::string probe = "[[probes]]\nname = \"p\"\ntype = \"height\"\nx = 0.5\n";
+  for (const char* name : {"\"../x\"", "\"a/b\"", "\"a,b\"", "\"a\\nb\"", "\"\""}) {
+    SCOPED_TRACE(name);
+    expect_mentions(error_of(kMinimal + probe, {std::string("probes.0.name=") + name}),
+                    {"test.toml", "probes[0].name", "letters, digits, '_' and '-'"});
+  }
+  for (const char* name : {"\"t\"", "\"fluid_mass\""}) {
+    SCOPED_TRACE(name);
+    expect_mentions(error_of(kMinimal + probe, {std::string("probes.0.name=") + name}), {"probes[0].name", "reserved"});
+  }
+}
+
+TEST(SceneLoader, BodyNamesAreSafeFileNames) {
+  expect_mentions(error_of(kMinimal + kBody, {"bodies.0.name=\"../../x\""}),
+                  {"test.toml", "bodies[0].name", "(from --set)", "letters, digits"});
+  expect_mentions(error_of(kMinimal + kBody, {"bodies.0.name=\"a/b\""}), {"bodies[0].name", "letters, digits"});
+  expect_mentions(error_of(kMinimal + kBody, {"bodies.0.name=\"contacts\""}), {"bodies[0].name", "reserved", "contacts"});
+  expect_mentions(error_of(kMinimal + kBody, {"bodies.0.name=\"ball_surface\""}), {"bodies[0].name", "_surface"});
+}
+
+TEST(SceneLoader, DeepNestingIsRefusedBeforeParsing) {
+  std::string header = "[a";
+  for (int k = 0; k < 50000; ++k) header += ".a";
+  expect_mentions(error_of(kMinimal + header + "]\n"), {"test.toml:18:", "refused before parsing", "64"});
+  expect_mentions(error_of(kMinimal + "x = " + std::string(5000, '[') + std::string(5000, ']') + "\n"),
+                  {"test.toml:18:", "nested more than 64"});
+  expect_mentions(error_of(kMinimal, {header.substr(1) + "=1"}), {"test.toml: --set", "refused before parsing"});
+}
+
+TEST(SceneLoader, OverlappingFluidRegionsAreRefused) {
+  const std::string region = "[[fluid_regions]]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]\n";
+  expect_mentions(error_of(kMinimal + region), {"test.toml", "fluid_regions[1]", "overlaps fluid_regions[0]"});
+  const std::string triangle = "[[fluid_regions]]\nshape = \"polygon\"\npoints = [[0.4, 0.4], [0.9, 0.4], [0.9, 0.9]]\n";
+  expect_mentions(error_of(kMinimal + triangle), {"fluid_regions[1]", "overlaps fluid_regions[0]"});
+  const std::string beside = "[[fluid_regions]]\nshape = \"rectangle\"\nmin = [0.5, 0.0]\nmax = [0.9, 0.5]\n";
+  EXPECT_EQ(load_scene_text(kMinimal + beside, "test.toml").fluid.size(), 2u) << "regions that share an edge";
+}
+
+TEST(SceneLoader, WallsAndProbesOutsideTheDomainAreRefused) {
+  expect_mentions(error_of(kMinimal, {"walls.0.max=[2.0, 1.0]"}), {"test.toml", "walls[0]", "inside the domain"});
+  const std::string arc = "[[walls]]\nshape = \"arc\"\ncenter = [0.5, 0.5]\nradius = 1e300\n";
+  expect_mentions(error_of(kMinimal + arc), {"walls[1]", "inside the domain"});
+  const std::string pressure = "[[probes]]\nname = \"p\"\ntype = \"pressure\"\nposition = [2.0, 0.5]\n";
+  expect_mentions(error_of(kMinimal + pressure), {"probes[0].position", "(line 21)", "inside the domain"});
+  const std::string height = "[[probes]]\nname = \"h\"\ntype = \"height\"\nx = -1.0\n";
+  expect_mentions(error_of(kMinimal + height), {"probes[0].x", "inside the domain"});
+  const std::string front = "[[probes]]\nname = \"f\"\ntype = \"front\"\nz = 5.0\n";
+  expect_mentions(error_of(kMinimal + front), {"probes[0].z", "inside the domain"});
+}
+
+TEST(SceneLoader, ZeroLengthSegmentsAreRefused) {
+  const std::string probe = "[[probes]]\nname = \"w\"\ntype = \"wall_pressure\"\nfrom = [1.0, 0.2]\nto = [1.0, 0.2]\n";
+  expect_mentions(error_of(kMinimal + probe), {"probes[0].to", "non-zero length"});
+  const std::string wall = "[[walls]]\nshape = \"polyline\"\npoints = [[0.2, 0.8], [0.2, 0.8], [0.4, 0.8]]\n";
+  expect_mentions(error_of(kMinimal + wall), {"walls[1].points", "zero length"});
+}
+
+TEST(SceneLoader, OverlappingBodiesAreRefused) {
+  const std::string second = "[[bodies]]\nname = \"other\"\nshape = \"circle\"\ncenter = [0.75, 0.7]\nradius = 0.05\ndensity = 500.0\n";
+  expect_mentions(error_of(kMinimal + kBody + second), {"test.toml", "bodies[1]", "overlaps bodies[0]"});
+}
+
+TEST(SceneLoader, FluidRegionSmallerThanDxIsRefused) {
+  for (const char* max : {"[0.005, 0.5]", "[1e-300, 0.5]"}) {
+    SCOPED_TRACE(max);
+    expect_mentions(error_of(kMinimal, {std::string("fluid_regions.0.max=") + max}),
+                    {"test.toml", "fluid_regions[0]", "at least particles.dx = 0.01 m wide and high"});
+  }
+}
+
+TEST(SceneLoader, SelfCrossingPolygonsAreCalledSo) {
+  const std::string bow_tie = "points = [[0.1, 0.1], [0.4, 0.4], [0.4, 0.1], [0.1, 0.4]]\n";
+  const std::string region = "[[fluid_regions]]\nshape = \"polygon\"\n" + bow_tie;
+  const std::string text = edited("[[fluid_regions]]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]\n", region);
+  expect_mentions(error_of(text), {"test.toml", "fluid_regions[0].points", "(line 16)", "self-crossing", "edges 0 and 2"});
+  const std::string body = "[[bodies]]\nname = \"b\"\nshape = \"polygon\"\ndensity = 500.0\n" + bow_tie;
+  expect_mentions(error_of(kMinimal + body), {"bodies[0].points", "(line 22)", "self-crossing"});
+}
+
+TEST(SceneLoader, DegenerateBodyNamesFileAndLine) {
+  const std::string body = "[[bodies]]\nname = \"b\"\nshape = \"polygon\"\ndensity = 500.0\npoints = [[0.6, 0.6], [0.7, 0.7], [0.8, 0.8]]\n";
+  expect_mentions(error_of(kMinimal + body), {"test.toml", "bodies[0].points", "(line 22)", "non-zero area"});
+}
+
+TEST(SceneLoader, BodyThinnerThanTheKernelSupportIsRefused) {
+  const std::string plate = "[[bodies]]\nname = \"plate\"\nshape = \"polygon\"\nmotion = \"fixed\"\npoints = [[0.6, 0.6], [0.8, 0.6], [0.8, 0.61], [0.6, 0.61]]\n";
+  expect_mentions(error_of(kMinimal + plate), {"bodies[0]", "kernel support, 0.03 m", "3 particle layers", "0.00952"});
+}
+
+TEST(SceneLoader, EmptyFluidRegionsAreCalledEmpty) {
+  const std::string text = "fluid_regions = []\n" + edited("[[fluid_regions]]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]\n", "");
+  expect_mentions(error_of(text), {"test.toml", "fluid_regions", "is empty"});
+}
+
+TEST(SceneLoader, NonFiniteCornerIsNamed) {
+  expect_mentions(error_of(kMinimal, {"domain.min=[0.0, inf]"}), {"domain.min", "inf is not a finite number"});
+  expect_mentions(error_of(kMinimal, {"fluid_regions.0.max=[nan, 0.5]"}), {"fluid_regions[0].max", "nan is not a finite number"});
+}
+
+TEST(SceneLoader, UnknownOverrideKeySaysItCameFromSet) {
+  expect_mentions(error_of(kMinimal, {"nonexistent.key=1"}), {"test.toml", "nonexistent", "(from --set)", "unknown key"});
+}
+
+TEST(SceneLoader, LatticeOvershootingAWallSaysWhatToChange) {
+  // 1 m / dx = 33.6: 34 columns overshoot the right wall by 0.4 dx
+  expect_mentions(error_of(kMinimal, {"particles.dx=0.0297619", "fluid_regions.0.max=[1.0, 0.5]"}),
+                  {"fluid_regions[0].max", "overshoot", "move the edge to 0.982", "divides 1 m"});
+}
+
+TEST(SceneLoader, HeightGaugeOnAWallIsRefused) {
+  for (const char* x : {"1.0", "0.0", "0.004"}) {
+    SCOPED_TRACE(x);
+    const std::string gauge = std::string("[[probes]]\nname = \"h\"\ntype = \"height\"\nx = ") + x + "\n";
+    expect_mentions(error_of(kMinimal + gauge), {"probes[0].x", "clear of the walls", "walls[0]"});
+  }
 }
 
 // Every scene the project ships loads, and so does every run of every shipped sweep (its
