@@ -193,7 +193,7 @@ set(KEEL_TESTS_sph "^(CellList|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamB
 set(KEEL_TESTS_bodies "^(BodyShape|BulletWorld)\\.")
 set(KEEL_TESTS_coupling "^(ImposedMotion|BodyCoupling|FloatingBox|FloatingCylinder|NeutralBody|WedgeFreeFall|WedgeImposed)\\."
                         "^(BodyPair|Contact|DryTank|Incline|Resting|Restitution)\\." "^Stability\\.(BodyPressed|WedgeEntry)")
-set(KEEL_TESTS_scene "^(SceneLoader|SweepLoader|BodyScene|EffectRegistry)\\.")
+set(KEEL_TESTS_scene "^(SceneLoader|SweepLoader|BodyScene|EffectRegistry|Preflight)\\.")
 set(KEEL_TESTS_io "^Cli\\.(DefaultRunCompletes|BlowUpEndsWithStatus3AndReadableOutput|BodyRunWritesBodyFiles|UnwritableOutputFolder)$"
                   "^Stability\\.KilledRunLeavesReadableOutput$")
 set(KEEL_TESTS_app "^(Cli|Batch)\\." "^Stability\\.KilledRunLeavesReadableOutput$")

@@ -31,6 +31,13 @@ Scene load(const RunOptions& opt) {
   return load_scene_file(opt.scene, opt.sets);
 }
 
+// The scene's estimate, refused (SceneError) above the limits before anything is allocated.
+Preflight preflight(const Scene& scene, const RunOptions& opt) {
+  const Preflight e = estimate(scene);
+  check_limits(scene, e, opt.limits);
+  return e;
+}
+
 std::string default_out(const RunOptions& opt) {
   const std::string stem = opt.scene.empty() ? "dam_break" : fs::path(opt.scene).stem().string();
   return (fs::path("out") / stem).string();
@@ -174,8 +181,10 @@ int run_scene(const RunOptions& opt) {
   CoupledRun coupled;
   std::string dir;
   std::vector<std::string> effects;
+  std::string estimate_json;
   try {
     const Scene scene = load(opt);
+    estimate_json = preflight_json(preflight(scene, opt));
     dir = opt.out.empty() ? default_out(opt) : opt.out;
     prepare_output_dir(dir);
     coupled = build_run(scene);
@@ -189,6 +198,7 @@ int run_scene(const RunOptions& opt) {
   Simulation* sim = coupled.sim.get();
   RunInfo info = base_info(*sim, opt, std::move(effects));
   info.status = "running";
+  info.preflight = estimate_json;
   write_run_json(dir, info);
   write_log(dir, *sim, info);
   std::cout << "keel: " << info.n_fluid << " fluid + " << info.n_wall << " wall + " << info.n_body
@@ -229,6 +239,7 @@ int run_scene(const RunOptions& opt) {
 int check_scene(const RunOptions& opt) {
   try {
     const Scene scene = load(opt);
+    const Preflight estimate = preflight(scene, opt);
     const CoupledRun run = build_run(scene);
     const Simulation& sim = *run.sim;
     check_output_fields(scene, sim.particles());
@@ -237,13 +248,13 @@ int check_scene(const RunOptions& opt) {
               << p.count(Kind::fluid) << " fluid, " << p.count(Kind::wall) << " wall, "
               << p.count(Kind::body) << " body, " << p.size()
               << " total\n  h = " << sim.h() << " m, support = " << sim.support() << " m, t_end = "
-              << scene.t_end << " s\n  effects:";
+              << scene.t_end << " s\n  estimate: " << describe(estimate) << "\n  effects:";
     for (const auto& e : active_effects(scene)) std::cout << ' ' << e;
     std::cout << "\n  probes:";
     for (const auto& pr : scene.probes) std::cout << ' ' << pr.name << " (" << name_of(kProbeTypes, pr.type) << ")";
     std::cout << "\nscene OK\n";
     return 0;
-  } catch (const SceneError& e) {
+  } catch (const std::exception& e) {  // SceneError, or what a check missed: a check writes nothing
     return report_bad_input(e);
   }
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/preflight.hpp"
+
 namespace keel {
 
 struct RunOptions {
@@ -13,6 +15,7 @@ struct RunOptions {
   std::vector<std::string> sets;   // KEY=VALUE overrides
   int threads = 0;                 // 0: OpenMP default
   bool progress = true;            // progress line when stderr is a terminal
+  PreflightLimits limits;          // --max-memory, --max-steps
   std::string command_line;
 };
 

@@ -118,7 +118,9 @@ void write_run_json(const std::string& dir, const RunInfo& r) {
   j << "},\n  \"threads\": " << r.threads << ",\n  \"effects\": [";
   for (std::size_t k = 0; k < r.effects.size(); ++k) j << (k ? ", " : "") << json_string(r.effects[k]);
   j << "],\n  \"version\": " << json_string(r.version) << ",\n  \"scene\": " << json_string(r.scene_path)
-    << ",\n  \"command\": " << json_string(r.command) << "\n}\n";
+    << ",\n  \"command\": " << json_string(r.command);
+  if (!r.preflight.empty()) j << ",\n  \"preflight\": " << r.preflight;
+  j << "\n}\n";
   write_atomically((fs::path(dir) / "run.json").string(), j.str());
 }
 

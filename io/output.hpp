@@ -27,6 +27,7 @@ struct RunInfo {
   std::vector<std::string> effects;
   std::vector<std::pair<std::string, double>> dt_limits;  // time-step limit → share of the steps it set
   std::string version, scene_path, command;
+  std::string preflight;  // the pre-flight estimate as a JSON object (scene/preflight.hpp), or empty
 };
 
 // Creates DIR (and parents) and checks that it is writable.

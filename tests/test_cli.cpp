@@ -154,6 +154,81 @@ TEST(Cli, BodyRunWritesBodyFiles) {
   EXPECT_NEAR(bottom, 1000 * 9.81 * 0.1, 0.1 * 981) << "surface pressure at the bottom of the cylinder";
 }
 
+// ---- hostile input (docs/robustness.md) ----
+
+TEST(Cli, ThreadCountOutOfRangeIsRefused) {
+  const fs::path dir = scratch("threads");
+  for (const char* n : {"0", "40000", "-3"}) {
+    SCOPED_TRACE(n);
+    const Result r = run_keel(std::string("run --out ") + (dir / "o").string() + " --threads " + n, dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("expected 1 to"), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 300u) << r.err;
+  }
+}
+
+// Inputs that threw bad_alloc or length_error through `keel check` (SIGABRT) are refused.
+TEST(Cli, HugeScenesExitTwoWithAMessage) {
+  const fs::path dir = scratch("huge");
+  const std::string scene = std::string(KEEL_SOURCE_DIR) + "/cases/hydrostatic.toml";
+  for (const char* set : {"'domain.max=[1e4,1e4]'", "particles.dx=1e-300", "walls.0.max.0=1e300", "time.cfl=1e-300"}) {
+    SCOPED_TRACE(set);
+    const Result r = run_keel("check " + scene + " --set " + set, dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("hydrostatic.toml"), std::string::npos) << r.err;
+  }
+}
+
+TEST(Cli, CheckPrintsThePreflightEstimate) {
+  const fs::path dir = scratch("estimate");
+  ASSERT_EQ(run_keel("check " + std::string(KEEL_SOURCE_DIR) + "/cases/dam_break.toml", dir).status, 0);
+  const std::string out = slurp(dir / "stdout");
+  for (const char* w : {"estimate: ", " particles (3200 fluid", "memory ", "(acoustic)", " steps, ", "output "})
+    EXPECT_NE(out.find(w), std::string::npos) << "missing '" << w << "' in: " << out;
+  const Result low = run_keel("check " + std::string(KEEL_SOURCE_DIR) + "/cases/dam_break.toml --max-memory 0.0001", dir);
+  EXPECT_EQ(low.status, 2);
+  EXPECT_NE(low.err.find("above the limit of 100 kB"), std::string::npos) << low.err;
+}
+
+TEST(Cli, RunJsonHoldsThePreflightEstimate) {
+  const fs::path dir = scratch("preflight_json"), out = dir / "out";
+  const Result r = run_keel("run --out " + out.string() + " --set case.t_end=0.0005 --threads 1", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string run = slurp(out / "run.json");
+  for (const char* w : {"\"preflight\": {\"particle_count\": ", "\"memory_bytes\": ", "\"dt_limit\": \"acoustic\"", "\"step_count\": "})
+    EXPECT_NE(run.find(w), std::string::npos) << "missing '" << w << "' in: " << run;
+}
+
+// A body's name becomes bodies/NAME.csv: one with a path in it is refused, and nothing is written.
+TEST(Cli, BodyNameCannotLeaveTheOutputFolder) {
+  const fs::path dir = scratch("body_name"), out = dir / "a" / "b" / "out";
+  const std::string scene = std::string(KEEL_SOURCE_DIR) + "/cases/cylinder_tank_dry.toml";
+  const Result r = run_keel("run " + scene + " --out " + out.string() + " --set 'bodies.0.name=\"../../x\"'", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("bodies[0].name"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "a" / "x.csv"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Every column of series.csv before the probes' is a reserved probe name (the loader's list
+// follows what the run writes).
+TEST(Cli, SeriesColumnsAreReservedProbeNames) {
+  const fs::path dir = scratch("reserved"), out = dir / "out";
+  const std::string scene = std::string(KEEL_SOURCE_DIR) + "/cases/floating_box.toml";
+  ASSERT_EQ(run_keel("run " + scene + " --out " + out.string() + " --set case.t_end=0.0002 --threads 1", dir).status, 0);
+  std::ifstream series(out / "series.csv");
+  std::string header;
+  std::getline(series, header);
+  std::stringstream columns(header);
+  int checked = 0;
+  for (std::string column; std::getline(columns, column, ',') && column != "level"; ++checked) {
+    const Result r = run_keel("check " + scene + " --set 'probes.0.name=\"" + column + "\"'", dir);
+    EXPECT_EQ(r.status, 2) << column;
+    EXPECT_NE(r.err.find("reserved"), std::string::npos) << column << ": " << r.err;
+  }
+  EXPECT_EQ(checked, 10) << header;
+}
+
 TEST(Cli, Version) {
   const fs::path dir = scratch("version");
   EXPECT_EQ(run_keel("--version", dir).status, 0);
