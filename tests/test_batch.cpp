@@ -143,13 +143,13 @@ TEST(Batch, FailedRunsAreInTheSummaryAndTheExitStatus) {
   const std::string runs = "scene = \"" + kScene + "\"\nout = \"" + out.string() + "\"\n" +
                            "[[runs]]\nname = \"ok\"\nset = [\"particles.dx=0.1\", \"case.t_end=0.01\"]\n" +
                            "[[runs]]\nname = \"blowup\"\nset = [\"particles.dx=0.1\", \"time.dt=0.02\", \"case.t_end=0.2\"]\n" +
-                           "[[runs]]\nname = \"too_coarse\"\nset = [\"particles.dx=1.0\"]\n";
+                           "[[runs]]\nname = \"into_the_wall\"\nset = [\"fluid_regions.0.min.0=-0.02\"]\n";
   const Result r = run_keel("batch " + write(dir / "sweep.toml", runs).string(), dir);
   EXPECT_EQ(r.status, 3) << r.err;
   const std::vector<Row> rows = summary(out);
   EXPECT_EQ(column(rows, "status"), (std::vector<std::string>{"completed", "numerical_failure", "error"}));
   EXPECT_EQ(column(rows, "exit_status"), (std::vector<std::string>{"0", "3", "2"}));
-  EXPECT_NE(slurp(out / "00002_too_coarse" / "stderr.txt").find("fluid_regions[0]"), std::string::npos);
+  EXPECT_NE(slurp(out / "00002_into_the_wall" / "stderr.txt").find("fluid_regions[0]"), std::string::npos);
 }
 
 void expect_bad_sweep(const std::string& name, const std::string& text, std::initializer_list<const char*> words) {
