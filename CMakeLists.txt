@@ -158,6 +158,15 @@ if(KEEL_MPI)
   target_compile_definitions(keel_tests PRIVATE KEEL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(keel_tests keel)
+# The scene fuzzer (docs/robustness.md): the script mutates the shipped scenes, the driver checks
+# each mutant in a forked child. Its own label, `fuzz`, and the folder of the code it exercises.
+add_executable(keel_check_each tests/fuzz/check_each.cpp)
+target_link_libraries(keel_check_each PRIVATE keel_app)
+add_test(NAME Fuzz.ShippedSceneMutantsExitZeroOrTwo
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_scenes.py $<TARGET_FILE:keel_check_each>
+                 ${CMAKE_SOURCE_DIR} --mutants 2000 --seed 13)
+set_tests_properties(Fuzz.ShippedSceneMutantsExitZeroOrTwo PROPERTIES LABELS "fuzz;scene" TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
 include(GoogleTest)
 # Labels: `unit` (fast, also run under the sanitizers), `integration` (physics against references
 # and theory, and the executable end to end), `stability` (hard cases). One OpenMP thread per test: ctest runs tests side by
