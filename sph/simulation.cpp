@@ -139,7 +139,8 @@ void Simulation::evaluate() {
 // The smallest of the named limits: Monaghan's force and acoustic (with the artificial-viscosity
 // μ) conditions as DualSPHysics, times the scene's CFL, and the viscous diffusion limit of the
 // scene's viscosity (0.125 h²/ν for laminar, Morris et al. 1997; a bound in its own right, not
-// scaled by the CFL). A fixed step overrides them all.
+// scaled by the CFL). A fixed step overrides them all. The step that reaches the end time of
+// run_to is shortened to end on it (and counted under the limit it would have had).
 double Simulation::choose_dt() {
   double limit[kLimits];
   const double h = fp_.h;
@@ -151,7 +152,7 @@ double Simulation::choose_dt() {
   limit[kViscous] = interaction_->viscous_dt();
   const int active = scene_.dt_fixed ? kFixed : static_cast<int>(std::min_element(limit + 1, limit + kLimits) - limit);
   ++limit_steps_[active];
-  return limit[active];
+  return std::min(limit[active], t_stop_ - time_);
 }
 
 std::vector<DtLimitShare> Simulation::dt_limit_shares() const {
@@ -180,7 +181,7 @@ void Simulation::step() {
   lap(times_.integrate);
   run_hooks(kEndOfStep);
   lap(times_.bodies);
-  time_ += dt_;
+  time_ = dt_ >= t_stop_ - time_ ? t_stop_ : time_ + dt_;  // the last step ends on t_stop_ exactly
   ++steps_;
   check_health();
   lap(times_.checks);

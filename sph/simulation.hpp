@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sph/boundary/adami_wall.hpp"
@@ -53,14 +54,21 @@ class Simulation final : private RateSource {
   Simulation(const FluidScene& scene, const Discretisation& d, std::unique_ptr<StepHook> bodies);
 
   void step();  // throws NumericalFailure
-  // The time loop of every caller: steps until t_end (to round-off), calling after_step() after
-  // each step.
+  // The time loop of every caller: steps until t_end (to round-off), the last step shortened to
+  // end on it, calling after_step() after each step; an after_step() that returns a bool stops
+  // the loop by returning false.
   template <class AfterStep>
   void run_to(double t_end, AfterStep&& after_step) {
+    t_stop_ = t_end;
     while (time_ < t_end - 1e-12) {
       step();
-      after_step();
+      if constexpr (std::is_same_v<std::invoke_result_t<AfterStep>, bool>) {
+        if (!after_step()) break;
+      } else {
+        after_step();
+      }
     }
+    t_stop_ = 1e300;
   }
   void run_to(double t_end) {
     run_to(t_end, [] {});
@@ -110,6 +118,7 @@ class Simulation final : private RateSource {
   std::chrono::steady_clock::time_point mark_;
   long limit_steps_[kLimits] = {};
   double time_ = 0, dt_ = 0;
+  double t_stop_ = 1e300;  // the end time of run_to: the step that reaches it ends on it
   long steps_ = 0;
 };
 
