@@ -162,7 +162,7 @@ include(GoogleTest)
 # Labels: `unit` (fast, also run under the sanitizers), `integration` (physics against references
 # and theory, and the executable end to end), `stability` (hard cases). One OpenMP thread per test: ctest runs tests side by
 # side (tests that need more threads set them).
-set(KEEL_INTEGRATION_TESTS "DamBreak*:WallTreatments/*:Hydrostatic.*:Threads.*:Floating*:NeutralBody.*:Wedge*:BodyCoupling.*:DryTank.*:Restitution.*:Incline.*:BodyPair.*:Cli.*:Batch.*:ViscousFlow.*:Materials.*")
+set(KEEL_INTEGRATION_TESTS "DamBreak*:WallTreatments/*:Hydrostatic.*:Threads.*:Floating*:NeutralBody.*:Wedge*:BodyCoupling.*:DryTank.*:Restitution.*:Incline.*:BodyPair.*:Cli.*:Batch.*:RunOutput.*:ViscousFlow.*:Materials.*")
 set(KEEL_STABILITY_TESTS "Stability.*:Resting.*")
 foreach(label unit integration stability)
   if(label STREQUAL "unit")
@@ -184,7 +184,7 @@ endforeach()
 # test_body_physics, test_contact -> coupling (its BulletWorld test -> bodies); test_scene_loader
 # and SweepLoader in test_batch -> scene; test_cli, test_batch -> app; test_stability by case:
 # fluid-only -> sph, with bodies -> coupling, the killed run -> app. io: the tests that read what io/ writes (HDF5 snapshots, XDMF,
-# run.json), all through the executable. ctest warns about a test none of these match.
+# run.json; RunOutput: faults, signals and self-describing output), all through the executable. ctest warns about a test none of these match.
 set(KEEL_TESTS_sph "^(CellList|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamBreak|DamBreakWall|Threads|Hydrostatic)\\."
                    "^(ViscousFlow|Periodic|Materials|IntegratedFields|PoiseuilleSeries|CouetteSeries|TaylorGreen|LaminarSps)\\."
                    "^Boundaries/LaminarSpsOnWalls\\."
@@ -195,8 +195,14 @@ set(KEEL_TESTS_coupling "^(ImposedMotion|BodyCoupling|FloatingBox|FloatingCylind
                         "^(BodyPair|Contact|DryTank|Incline|Resting|Restitution)\\." "^Stability\\.(BodyPressed|WedgeEntry)")
 set(KEEL_TESTS_scene "^(SceneLoader|SweepLoader|BodyScene|EffectRegistry)\\.")
 set(KEEL_TESTS_io "^Cli\\.(DefaultRunCompletes|BlowUpEndsWithStatus3AndReadableOutput|BodyRunWritesBodyFiles|UnwritableOutputFolder)$"
-                  "^Stability\\.KilledRunLeavesReadableOutput$")
-set(KEEL_TESTS_app "^(Cli|Batch)\\." "^Stability\\.KilledRunLeavesReadableOutput$")
+                  "^Stability\\.KilledRunLeavesReadableOutput$" "^RunOutput\\.")
+set(KEEL_TESTS_app "^(Cli|Batch|RunOutput)\\." "^Stability\\.KilledRunLeavesReadableOutput$")
+# viewer: Debian's ParaView (pvpython) opens a run's snapshots.xdmf with the reader it picks;
+# pvpython or Xvfb missing fails the test (scripts/install_deps.sh --viewer installs them)
+add_test(NAME Viewer.ParaViewReadsSnapshots
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viewer/run_viewer_test.sh $<TARGET_FILE:keel> ${CMAKE_BINARY_DIR}/viewer_test)
+set_tests_properties(Viewer.ParaViewReadsSnapshots PROPERTIES LABELS "viewer;io" TIMEOUT 300)
+
 set(script "")
 foreach(folder IN LISTS KEEL_LAYERS ITEMS app)
   string(APPEND script "set(keel_folder_${folder} [==[${KEEL_TESTS_${folder}}]==])\n")

@@ -26,7 +26,8 @@ constexpr const char* kSelf = "/proc/self/exe";
 
 // What became of one run of the sweep.
 struct Outcome {
-  // pending, running, then completed, numerical_failure, error, interrupted or skipped-completed
+  // pending, running, then completed, numerical_failure, output_error, error, interrupted or
+  // skipped-completed
   std::string status = "pending";
   std::string exit_status;       // empty when no process ran
   std::optional<RunInfo> info;   // its run.json, once it has ended
@@ -38,12 +39,13 @@ std::string joined(const std::vector<std::string>& words) {
   return text;
 }
 
-// keel run's exit statuses: 0 completed, 3 numerical failure; anything else is an error, but a
-// signal while the batch is stopping is the stop itself (mpirun and a terminal's Ctrl-C signal
-// the runs too, not only the batch).
+// keel run's exit statuses: 0 completed, 3 numerical failure, 4 output failure; anything else is
+// an error, but a signal while the batch is stopping is the stop itself (mpirun and a terminal's
+// Ctrl-C signal the runs too, not only the batch).
 std::string status_of(int exit_status, bool stopping) {
   if (exit_status == 0) return "completed";
   if (exit_status == 3) return "numerical_failure";
+  if (exit_status == kOutputFailure) return "output_error";
   return stopping && exit_status > 128 ? "interrupted" : "error";
 }
 
@@ -162,6 +164,7 @@ class Batch {
       prepare_output_dir(d.string());
       children_.start(i, kSelf, command(i), (d / "stdout.txt").string(), (d / "stderr.txt").string());
       outcomes_[i].status = "running";
+      write_partial_summary();
     } catch (const OutputError& e) {
       conclude(i, {"error", "", std::nullopt}, e.what());
     }

@@ -12,20 +12,25 @@ BodyOutput::BodyOutput(const BodyCoupling& bodies, const std::string& dir, doubl
   if (bodies.contact())
     contacts_ = std::make_unique<SeriesWriter>(
         (folder / "contacts.csv").string(),
-        std::vector<std::string>{"t", "body", "solid", "impact", "vn", "vt", "kinetic_before", "kinetic_lost"});
+        std::vector<std::string>{"t", "body", "solid", "impact", "vn", "vt", "kinetic_before", "kinetic_lost"},
+        std::vector<std::string>{"s", "1", "1", "1", "m/s", "m/s", "J/m", "J/m"});
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const BodySpec& spec = bodies.spec(k);
     series_.push_back(std::make_unique<SeriesWriter>(
         (folder / (spec.name + ".csv")).string(),
         std::vector<std::string>{"t", "x", "z", "angle", "vx", "vz", "omega", "fx", "fz", "fx_pressure",
                                  "fz_pressure", "fx_viscous", "fz_viscous", "torque", "kinetic", "potential",
-                                 "fluid_work", "contact_loss"}));
+                                 "fluid_work", "contact_loss"},
+        // forces per metre of depth (N/m), the torque per metre (N m/m = N), energies in J/m
+        std::vector<std::string>{"s", "m", "m", "rad", "m/s", "m/s", "rad/s", "N/m", "N/m", "N/m", "N/m", "N/m", "N/m",
+                                 "N", "J/m", "J/m", "J/m", "J/m"}));
     points_.emplace_back();
     surface_.emplace_back();
     if (spec.surface_pressure == BodySpec::SurfacePressure::none) continue;
     points_.back() = bodies.shape(k).surface_points(dx);
     surface_.back() = std::make_unique<SeriesWriter>((folder / (spec.name + "_surface.csv")).string(),
-                                                     std::vector<std::string>{"t", "s", "x", "z", "nx", "nz", "p"});
+                                                     std::vector<std::string>{"t", "s", "x", "z", "nx", "nz", "p"},
+                                                     std::vector<std::string>{"s", "m", "m", "m", "1", "1", "Pa"});
   }
 }
 

@@ -2,7 +2,7 @@
 #include "app/child_processes.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,24 +31,14 @@ int exit_status_of(int wait_status) {
   return 128 + (WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0);
 }
 
-// The file actions of one child: stdin, stdout and stderr.
-class Redirections {
- public:
-  Redirections(const std::string& stdout_path, const std::string& stderr_path) {
-    posix_spawn_file_actions_init(&actions_);
-    constexpr int kWrite = O_WRONLY | O_CREAT | O_TRUNC;
-    posix_spawn_file_actions_addopen(&actions_, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions_, STDOUT_FILENO, stdout_path.c_str(), kWrite, 0644);
-    posix_spawn_file_actions_addopen(&actions_, STDERR_FILENO, stderr_path.c_str(), kWrite, 0644);
-  }
-  ~Redirections() { posix_spawn_file_actions_destroy(&actions_); }
-  Redirections(const Redirections&) = delete;
-  Redirections& operator=(const Redirections&) = delete;
-  const posix_spawn_file_actions_t* get() const { return &actions_; }
-
- private:
-  posix_spawn_file_actions_t actions_;
-};
+// In the child, between fork and exec (async-signal-safe calls only): `fd` from `path`.
+bool redirect(int fd, const char* path, int flags) {
+  const int opened = open(path, flags, 0644);
+  if (opened < 0) return false;
+  const bool ok = dup2(opened, fd) >= 0;
+  close(opened);
+  return ok;
+}
 
 }  // namespace
 
@@ -73,10 +63,20 @@ void ChildProcesses::start(std::size_t tag, const std::string& program, const st
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const Redirections redirections(stdout_path, stderr_path);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), redirections.get(), nullptr, args.data(), environ);
-  if (error != 0) throw OutputError("cannot start " + program + ": " + std::strerror(error));
+  constexpr int kWrite = O_WRONLY | O_CREAT | O_TRUNC;
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw OutputError("cannot start " + program + ": " + std::strerror(errno));
+  if (pid == 0) {
+    // a batch killed outright (SIGKILL) takes its runs with it: each gets SIGTERM, which ends a
+    // run after its current step; a batch already gone before prctl leaves the child to itself
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(127);
+    if (!redirect(STDIN_FILENO, "/dev/null", O_RDONLY) || !redirect(STDOUT_FILENO, stdout_path.c_str(), kWrite) ||
+        !redirect(STDERR_FILENO, stderr_path.c_str(), kWrite))
+      _exit(127);
+    execve(program.c_str(), args.data(), environ);
+    _exit(127);
+  }
   children_.push_back({tag, pid, Clock::now()});
 }
 

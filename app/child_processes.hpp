@@ -1,6 +1,7 @@
-// Child processes of `keel batch`: commands started without a shell (posix_spawn), stdin from
-// /dev/null, stdout and stderr into files; polled rather than waited for, so a SIGINT or SIGTERM
-// to the batch is seen at once and the batch can stop its children and write its summary.
+// Child processes of `keel batch`: commands started without a shell (fork and exec), stdin from
+// /dev/null, stdout and stderr into files, each sent SIGTERM if the batch dies; polled rather
+// than waited for, so a SIGINT or SIGTERM to the batch is seen at once and the batch can stop its
+// children and write its summary.
 #pragma once
 #include <signal.h>
 #include <sys/types.h>
@@ -33,7 +34,8 @@ struct EndedChild {
 
 class ChildProcesses {
  public:
-  // Runs `program` with `argv` (argv[0] included). Throws OutputError if it cannot start.
+  // Runs `program` with `argv` (argv[0] included). Throws OutputError if it cannot fork; a
+  // program that cannot be run ends with exit status 127.
   void start(std::size_t tag, const std::string& program, const std::vector<std::string>& argv,
              const std::string& stdout_path, const std::string& stderr_path);
   std::size_t running() const { return children_.size(); }

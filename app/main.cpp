@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   run->add_option("--set,-s", opt.sets, "Override a scene key: KEY=VALUE, e.g. particles.dx=0.01")->take_all();
   run->add_option("--threads,-t", opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_flag("!--no-progress", opt.progress, "No progress line");
+  run->add_flag("--overwrite", opt.overwrite, "Replace the output of an earlier run in the --out folder");
 
   auto* check = app.add_subcommand("check", "Validate a scene, print particle counts and effects, run nothing");
   check->add_option("scene", opt.scene, "Scene file (TOML)")->required();

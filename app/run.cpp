@@ -5,13 +5,16 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "app/body_output.hpp"
+#include "app/child_processes.hpp"
 #include "coupling/body_coupling.hpp"
 #include "default_scene.hpp"
 #include "io/output.hpp"
@@ -43,12 +46,26 @@ RunInfo base_info(const Simulation& sim, const RunOptions& opt, std::vector<std:
   r.n_wall = p.count(Kind::wall);
   r.n_body = p.count(Kind::body);
   r.t_end = sim.scene().t_end;
+  r.dx = sim.scene().dx;
+  r.h = sim.h();
+  r.c0 = sim.eos().c0;
   r.threads = omp_get_max_threads();
   r.effects = std::move(effects);
   r.version = KEEL_VERSION;
   r.scene_path = sim.scene().path;
   r.command = opt.command_line;
+  r.started = utc_now();
+  r.pid = getpid();
   return r;
+}
+
+// A run writes into a folder without keel output, or into one whose keel output it may replace.
+void claim_output_dir(const std::string& dir, bool overwrite) {
+  if (!holds_run_output(dir)) return;
+  if (!overwrite)
+    throw OutputError("output folder " + dir + " holds the output of another run (run.json, series.csv, snapshots, ...): "
+                      "choose another --out, or pass --overwrite to replace it");
+  clear_run_output(dir);
 }
 
 void write_log(const std::string& dir, const Simulation& sim, const RunInfo& r) {
@@ -74,8 +91,9 @@ class Progress {
     std::fprintf(stderr, "\r  t = %.4f / %.4f s  step %ld  %.0f steps/s  ETA %.0f s   ", sim.time(),
                  sim.scene().t_end, sim.steps(), rate, eta);
   }
-  void done() const {
+  void done() {
     if (on_) std::fprintf(stderr, "\n");
+    on_ = false;
   }
 
  private:
@@ -91,22 +109,55 @@ std::vector<std::string> series_columns(const FluidScene& s, bool bodies) {
   return c;
 }
 
-// Steps to t_end, writing series rows and snapshots at the scene's intervals.
+const char* probe_unit(Probe::Type t) {
+  switch (t) {
+    case Probe::Type::pressure: return "Pa";
+    case Probe::Type::wall_pressure: return "N/m";  // pressure integrated along the segment
+    case Probe::Type::height:
+    case Probe::Type::front: return "m";
+  }
+  return "unknown";
+}
+
+// per metre of depth: energies in J/m, mass in kg/m
+std::vector<std::string> series_units(const FluidScene& s, bool bodies) {
+  std::vector<std::string> u = {"s", "s", "J/m", "J/m", "J/m", "kg/m"};
+  if (bodies) u.insert(u.end(), {"J/m", "J/m", "J/m", "J/m"});
+  for (const auto& p : s.probes) u.push_back(probe_unit(p.type));
+  return u;
+}
+
+DtStats dt_stats(std::vector<double> dts) {
+  if (dts.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(dts.begin(), dts.end());
+  DtStats d{*lo, 0, *hi};
+  const auto mid = dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2);
+  std::nth_element(dts.begin(), mid, dts.end());
+  d.median = *mid;
+  return d;
+}
+
+// Steps to t_end, writing series rows and snapshots at the scene's intervals and run.json every
+// few seconds.
 class Runner {
  public:
-  Runner(const CoupledRun& run, const std::string& dir)
-      : sim_(*run.sim), bodies_(run.bodies), probes_(build_probes(sim_.scene(), sim_.discretisation())),
-        series_((fs::path(dir) / "series.csv").string(), series_columns(sim_.scene(), bodies_ != nullptr)),
-        snaps_(dir, sim_.scene().output_fields) {
+  Runner(const CoupledRun& run, const std::string& dir, RunInfo& info)
+      : sim_(*run.sim), bodies_(run.bodies), dir_(dir), info_(info),
+        probes_(build_probes(sim_.scene(), sim_.discretisation())),
+        series_((fs::path(dir) / "series.csv").string(), series_columns(sim_.scene(), bodies_ != nullptr),
+                series_units(sim_.scene(), bodies_ != nullptr)),
+        snaps_(dir, sim_.scene().output_fields), start_(Clock::now()), last_report_(start_) {
     if (bodies_) body_out_ = std::make_unique<BodyOutput>(*bodies_, dir, sim_.scene().dx);
   }
 
-  void run(Progress& progress) {
+  // Returns false if a stop signal ended it before t_end (after a whole step).
+  bool run(Progress& progress, const StopSignals& stop) {
     record_series();
     snapshot();
     const FluidScene& s = sim_.scene();
     double next_series = s.series_interval, next_snap = s.snapshot_interval;
     sim_.run_to(s.t_end, [&] {
+      dts_.push_back(sim_.last_dt());
       if (sim_.time() >= next_series - 1e-12) {
         record_series();
         next_series += s.series_interval;
@@ -116,12 +167,31 @@ class Runner {
         next_snap += s.snapshot_interval;
       }
       progress.update(sim_);
+      report_every_few_seconds();
+      return stop.received() == 0;
     });
+    return stop.received() == 0 || sim_.time() >= s.t_end - 1e-12;
   }
-  void snapshot() {
-    snaps_.write(sim_.time(), sim_.particles());
-    if (body_out_) body_out_->record_surface(sim_.time(), sim_, *probes_);
+
+  // The last series row and snapshot, unless the interval already wrote them at this time.
+  void finish() {
+    if (sim_.time() != last_series_time_) record_series();
+    if (sim_.time() != snaps_.last_time()) snapshot();
   }
+
+  // steps, times and dt statistics into the run's info
+  void fill(RunInfo& info) const {
+    info.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    info.steps = sim_.steps();
+    info.t_simulated = sim_.time();
+    info.dt = dt_stats(dts_);
+    if (bodies_) info.body_seconds = bodies_->seconds();
+    info.dt_limits.clear();
+    for (const DtLimitShare& l : sim_.dt_limit_shares()) info.dt_limits.emplace_back(l.name, l.share);
+    info.particle_steps_per_second =
+        info.wall_seconds > 0 ? static_cast<double>(sim_.particles().size()) * info.steps / info.wall_seconds : 0;
+  }
+
   void record_series() {
     const EnergyBudget e = sim_.energy();
     row_ = {sim_.time(), sim_.last_dt(), e.kinetic, e.potential, e.compression, e.fluid_mass};
@@ -130,9 +200,25 @@ class Runner {
     row_.insert(row_.end(), probe_values_.begin(), probe_values_.end());
     series_.row(row_);
     if (body_out_) body_out_->record(sim_.time());
+    last_series_time_ = sim_.time();
   }
 
  private:
+  void snapshot() {
+    snaps_.write({sim_.time(), sim_.steps(), sim_.h()}, sim_.particles());
+    if (body_out_) body_out_->record_surface(sim_.time(), sim_, *probes_);
+  }
+
+  // A reader of run.json (a batch, a user) sees how far a long run has come.
+  void report_every_few_seconds() {
+    constexpr auto kPeriod = std::chrono::seconds(2);
+    const auto now = Clock::now();
+    if (now - last_report_ < kPeriod) return;
+    last_report_ = now;
+    fill(info_);
+    write_run_json(dir_, info_);
+  }
+
   // the bodies' ledger, summed: kinetic, potential, work received from the fluid, contact losses
   void append_body_energy() {
     double k = 0, p = 0, w = 0, c = 0;
@@ -145,13 +231,59 @@ class Runner {
 
   Simulation& sim_;
   const BodyCoupling* bodies_;
+  std::string dir_;
+  RunInfo& info_;
   std::unique_ptr<BodyOutput> body_out_;
   const std::vector<RigidPose> no_poses_;
   std::unique_ptr<ProbeSampler> probes_;
   SeriesWriter series_;
   SnapshotWriter snaps_;
-  std::vector<double> row_, probe_values_;
+  std::vector<double> row_, probe_values_, dts_;
+  double last_series_time_ = -1;
+  Clock::time_point start_, last_report_;
 };
+
+// Steps the run and ends it: completed (0), numerical failure (3) or stopped by signal N
+// (128 + N), with its last series row and snapshot. Output failures propagate (OutputError).
+int advance(Runner& runner, RunInfo& info, Progress& progress, const StopSignals& stop) {
+  int status = 0;
+  try {
+    if (runner.run(progress, stop)) {
+      info.status = "completed";
+    } else {
+      progress.done();  // the message on a line of its own
+      info.status = "interrupted";
+      info.message = "stopped by signal " + std::to_string(stop.received()) + " (SIG" + sigabbrev_np(stop.received()) +
+                     ") after a whole step; the last snapshot is of that step";
+      std::cerr << "keel: interrupted: " << info.message << '\n';
+      status = 128 + stop.received();
+    }
+  } catch (const NumericalFailure& e) {
+    progress.done();
+    std::cerr << "keel: numerical failure: " << e.what() << '\n';
+    info.status = "numerical_failure";
+    info.message = e.what();
+    status = 3;
+  }
+  progress.done();
+  runner.finish();
+  return status;
+}
+
+// A file of the output could not be written: the run stops with what it wrote intact and says
+// so in run.json, if run.json itself can still be written.
+int report_output_failure(const std::string& dir, RunInfo& info, const std::string& what) {
+  std::cerr << "keel: output failure: " << what << '\n';
+  info.status = "output_error";
+  info.message = what;
+  info.ended = utc_now();
+  try {
+    write_run_json(dir, info);
+  } catch (const OutputError& e) {
+    std::cerr << "keel: output failure: " << e.what() << '\n';
+  }
+  return kOutputFailure;
+}
 
 }  // namespace
 
@@ -161,7 +293,7 @@ void check_output_fields(const Scene& s, const Particles& p) {
   for (const FieldInfo& f : p.table()) known += (known.empty() ? "" : ", ") + f.name;
   for (const std::string& name : s.output_fields)
     if (!p.find(name) || name == "x" || name == "z")
-      throw SceneError(s.path + ": output.fields: \"" + name + "\" is not a field of this scene's particles (x and z are always written); its fields: " + known);
+      throw SceneError(s.path + ": output.fields: \"" + name + "\" is not a field of this scene's particles (x, z and m are always written); its fields: " + known);
 }
 
 int report_bad_input(const std::exception& e) {
@@ -178,6 +310,7 @@ int run_scene(const RunOptions& opt) {
     const Scene scene = load(opt);
     dir = opt.out.empty() ? default_out(opt) : opt.out;
     prepare_output_dir(dir);
+    claim_output_dir(dir, opt.overwrite);
     coupled = build_run(scene);
     effects = active_effects(scene);
     check_output_fields(scene, coupled.sim->particles());
@@ -186,39 +319,26 @@ int run_scene(const RunOptions& opt) {
   } catch (const OutputError& e) {
     return report_bad_input(e);
   }
-  Simulation* sim = coupled.sim.get();
-  RunInfo info = base_info(*sim, opt, std::move(effects));
+  RunInfo info = base_info(*coupled.sim, opt, std::move(effects));
   info.status = "running";
-  write_run_json(dir, info);
-  write_log(dir, *sim, info);
-  std::cout << "keel: " << info.n_fluid << " fluid + " << info.n_wall << " wall + " << info.n_body
-            << " body particles, t_end = " << info.t_end << " s, " << info.threads << " thread(s)\n";
-
-  Runner runner(coupled, dir);
-  Progress progress(opt.progress);
-  const auto start = Clock::now();
+  const StopSignals stop;  // from here a Ctrl-C or SIGTERM ends the run after its current step
   int status = 0;
   try {
-    runner.run(progress);
-    info.status = "completed";
-  } catch (const NumericalFailure& e) {
-    progress.done();
-    runner.record_series();
-    std::cerr << "keel: numerical failure: " << e.what() << '\n';
-    info.status = "numerical_failure";
-    info.message = e.what();
-    status = 3;
+    write_run_json(dir, info);
+    write_log(dir, *coupled.sim, info);
+    std::cout << "keel: " << info.n_fluid << " fluid + " << info.n_wall << " wall + " << info.n_body
+              << " body particles, t_end = " << info.t_end << " s, " << info.threads << " thread(s)\n";
+    Runner runner(coupled, dir, info);
+    Progress progress(opt.progress);
+    status = advance(runner, info, progress, stop);
+    runner.fill(info);
+    info.ended = utc_now();
+    write_run_json(dir, info);
+  } catch (const OutputError& e) {
+    return report_output_failure(dir, info, e.what());
+  } catch (const fs::filesystem_error& e) {
+    return report_output_failure(dir, info, e.what());
   }
-  progress.done();
-  runner.snapshot();
-  info.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  info.steps = sim->steps();
-  if (coupled.bodies) info.body_seconds = coupled.bodies->seconds();
-  for (const DtLimitShare& l : sim->dt_limit_shares()) info.dt_limits.emplace_back(l.name, l.share);
-  info.t_simulated = sim->time();
-  info.particle_steps_per_second =
-      info.wall_seconds > 0 ? static_cast<double>(sim->particles().size()) * info.steps / info.wall_seconds : 0;
-  write_run_json(dir, info);
   std::cout << "keel: " << info.status << " at t = " << info.t_simulated << " s after " << info.steps
             << " steps in " << info.wall_seconds << " s (" << info.particle_steps_per_second / 1e6
             << " M particle-steps/s)\nkeel: results in " << fs::absolute(dir).string()

@@ -1,5 +1,6 @@
 // The `keel run` and `keel check` commands: scene → Simulation → output folder.
-// Exit status: 0 done, 2 bad input, 3 numerical failure.
+// Exit status: 0 done, 2 bad input, 3 numerical failure, 4 output failure during the run,
+// 128 + N stopped by signal N (SIGINT, SIGTERM); docs/output.md.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -13,8 +14,12 @@ struct RunOptions {
   std::vector<std::string> sets;   // KEY=VALUE overrides
   int threads = 0;                 // 0: OpenMP default
   bool progress = true;            // progress line when stderr is a terminal
+  bool overwrite = false;          // replace the keel output of another run in `out`
   std::string command_line;
 };
+
+// A file of the run's output could not be written once the run had started.
+inline constexpr int kOutputFailure = 4;
 
 int run_scene(const RunOptions& opt);
 int check_scene(const RunOptions& opt);

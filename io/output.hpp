@@ -1,8 +1,11 @@
-// Run output under --out DIR: run.json (written at start, updated at the end, always atomically),
-// series.csv (flushed each row), HDF5 snapshots with an XDMF index ParaView reads as a time
-// series, and log.txt. Everything on disk stays readable if the run dies at any point.
+// Run output under --out DIR: run.json (written at start, every few seconds and at the end, always
+// atomically), series.csv (flushed each row) with its units in series.units.csv, HDF5 snapshots
+// with an XDMF index ParaView reads as a time series, and log.txt. Everything on disk stays
+// readable if the run dies at any point; docs/output.md describes every file.
 #pragma once
+#include <cstdint>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,18 +14,29 @@
 
 namespace keel {
 
-// The output folder cannot be created or written: bad input (exit 2).
+// The output folder cannot be created or written: bad input (exit 2) before the run starts, an
+// output failure (exit 4) once it runs.
 struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The time steps of a run: smallest, median and largest.
+struct DtStats {
+  double min = 0, median = 0, max = 0;
+};
+
 struct RunInfo {
-  std::string status;   // "running", "completed", "numerical_failure", "error"
+  // "running", "completed", "numerical_failure", "output_error", "interrupted"
+  std::string status;
   std::string message;
   std::size_t n_fluid = 0, n_wall = 0, n_body = 0;
   long steps = 0;
   double t_simulated = 0, t_end = 0, wall_seconds = 0, particle_steps_per_second = 0;
   double body_seconds = 0;  // of wall_seconds, spent in the body coupling and Bullet
+  double dx = 0, h = 0, c0 = 0;  // the discretisation: spacing, smoothing length, sound speed
+  DtStats dt;
+  std::string started, ended;  // ISO 8601 UTC; `ended` empty while running
+  long pid = 0;
   int threads = 1;
   std::vector<std::string> effects;
   std::vector<std::pair<std::string, double>> dt_limits;  // time-step limit → share of the steps it set
@@ -31,29 +45,56 @@ struct RunInfo {
 
 // Creates DIR (and parents) and checks that it is writable.
 void prepare_output_dir(const std::string& dir);
+// The files and folders a run writes into its output folder (run.json, series.csv, ...).
+const std::vector<std::string>& run_output_names();
+// Whether DIR holds any of them (output of an earlier run).
+bool holds_run_output(const std::string& dir);
+// Removes them from DIR (nothing else).
+void clear_run_output(const std::string& dir);
+// The current time as ISO 8601 UTC, e.g. 2026-12-17T21:10:00Z.
+std::string utc_now();
 void write_run_json(const std::string& dir, const RunInfo& info);
 // Reads back the run.json in DIR: status, message, steps, times, rate and command (what a batch
 // summary needs). No run.json gives an empty status.
 RunInfo read_run_json(const std::string& dir);
 
+// A CSV file, flushed each row; its columns' units go to a sidecar, NAME.units.csv, with the
+// same header and one row of units.
 class SeriesWriter {
  public:
-  SeriesWriter(const std::string& path, const std::vector<std::string>& columns);
+  SeriesWriter(const std::string& path, const std::vector<std::string>& columns,
+               const std::vector<std::string>& units);
   void row(const std::vector<double>& values);
 
  private:
+  std::string path_;
   std::ofstream out_;
+};
+
+// What a snapshot records besides the particles.
+struct SnapshotStamp {
+  double t = 0;
+  long step = 0;
+  double h = 0;  // smoothing length
 };
 
 class SnapshotWriter {
  public:
   // writes DIR/snapshots/ and DIR/snapshots.xdmf; `fields`: names of particle fields, each one
-  // the particles have (checked by the caller)
+  // the particles have (checked by the caller); x, z and m are always written
   SnapshotWriter(const std::string& dir, std::vector<std::string> fields);
-  void write(double t, const Particles& p);
+  // Writes snap_NNNNN.h5.tmp, closes it, reopens it to check it, then renames it into place and
+  // lists it in the XDMF. Throws OutputError (and leaves no temporary file) if any of that fails:
+  // the snapshots written before stay as they were.
+  void write(const SnapshotStamp& stamp, const Particles& p);
   int count() const { return static_cast<int>(times_.size()); }
+  // the time of the last snapshot written, or a negative number before the first
+  double last_time() const { return times_.empty() ? -1.0 : times_.back(); }
 
  private:
+  std::vector<char> snapshot_image(const std::string& path, const SnapshotStamp& stamp, const Particles& p);
+  // `file`: an HDF5 hid_t (io/ keeps hdf5.h out of its header)
+  void fill_snapshot(std::int64_t file, const std::string& path, const SnapshotStamp& stamp, const Particles& p);
   void write_xdmf() const;
   std::string dir_;
   std::vector<std::string> fields_;
@@ -62,7 +103,8 @@ class SnapshotWriter {
   std::vector<std::size_t> sizes_;
 };
 
-// Writes `text` to `path` through a temporary file and a rename, so readers never see half a file.
+// Writes `text` to `path` through a temporary file and a rename, so readers never see half a file;
+// throws OutputError (and removes the temporary file) if it cannot.
 void write_atomically(const std::string& path, const std::string& text);
 
 }  // namespace keel

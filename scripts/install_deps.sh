@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Installs keel's build and test dependencies from Debian 12 packages (run as root).
 # --bench also installs what bench/vs_pysph.py needs (PySPH, python3-pysph); CI does not.
+# --viewer also installs what the `viewer` test needs (ParaView's pvpython and Xvfb); CI does.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 bench=0
+viewer=0
 for a in "$@"; do
   case "$a" in
     --bench) bench=1 ;;
-    *) echo "usage: $0 [--bench]" >&2; exit 2 ;;
+    --viewer) viewer=1 ;;
+    *) echo "usage: $0 [--bench] [--viewer]" >&2; exit 2 ;;
   esac
 done
 SUDO=""
@@ -21,5 +24,9 @@ $SUDO apt-get install -y -qq --no-install-recommends \
 if [ "$bench" -eq 1 ]; then
   $SUDO apt-get install -y -qq --no-install-recommends python3-pysph >/dev/null
   echo "keel: bench dependencies installed (python3-pysph)"
+fi
+if [ "$viewer" -eq 1 ]; then
+  $SUDO apt-get install -y -qq --no-install-recommends paraview python3-paraview xvfb >/dev/null
+  echo "keel: viewer test dependencies installed (paraview, python3-paraview, xvfb)"
 fi
 echo "keel: dependencies installed"

@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 bash scripts/build.sh
-./build/keel run --out out/dam_break
+./build/keel run --out out/dam_break --overwrite

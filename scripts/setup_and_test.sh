@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fresh machine → tested build: installs dependencies, builds Release and runs the whole suite
-# (labels unit, integration, stability), installs it into a temporary prefix and builds and runs
-# tests/consumer/ against it (find_package(keel), keel::sph), then builds with AddressSanitizer and
-# UndefinedBehaviorSanitizer into build-sanitize/ and runs the unit tests under them.
+# (labels unit, integration, stability, viewer: ParaView reads the output), installs it into a
+# temporary prefix and builds and runs tests/consumer/ against it (find_package(keel), keel::sph),
+# then builds with AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/ and runs
+# the unit tests under them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
+bash scripts/install_deps.sh --viewer
 bash scripts/build.sh -DKEEL_WERROR=ON
 (cd build && ctest --output-on-failure -j"$(nproc)")
 bash scripts/test_consumer.sh build

@@ -62,7 +62,7 @@ def run(keel, case, out, sets, rerun):
         with open(os.path.join(out, "run.json")) as f:
             if json.load(f)["status"] == "completed":
                 return
-    cmd = [keel, "run", os.path.join(ROOT, "cases", case), "--out", out, "--no-progress"]
+    cmd = [keel, "run", os.path.join(ROOT, "cases", case), "--out", out, "--overwrite", "--no-progress"]
     for s in sets:
         cmd += ["--set", s]
     print("running:", " ".join(cmd), flush=True)

@@ -168,7 +168,7 @@ def execute(run, keel, threads, digest, identity):
     """Runs keel for `run` in a fresh folder; writes validate.json (hash, overrides, exit code)."""
     shutil.rmtree(run.dir, ignore_errors=True)
     os.makedirs(run.dir)
-    cmd = [keel, "run", case_path(run.case), "--out", run.dir, "--threads", str(threads), "--no-progress"]
+    cmd = [keel, "run", case_path(run.case), "--out", run.dir, "--overwrite", "--threads", str(threads), "--no-progress"]
     for s in run.overrides:
         cmd += ["--set", s]
     with open(os.path.join(run.dir, "keel.log"), "w") as log:
