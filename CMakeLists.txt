@@ -162,7 +162,7 @@ include(GoogleTest)
 # Labels: `unit` (fast, also run under the sanitizers), `integration` (physics against references
 # and theory, and the executable end to end), `stability` (hard cases). One OpenMP thread per test: ctest runs tests side by
 # side (tests that need more threads set them).
-set(KEEL_INTEGRATION_TESTS "DamBreak*:WallTreatments/*:Hydrostatic.*:Threads.*:Floating*:NeutralBody.*:Wedge*:BodyCoupling.*:DryTank.*:Restitution.*:Incline.*:BodyPair.*:Cli.*:Batch.*:RunOutput.*:ViscousFlow.*:Materials.*")
+set(KEEL_INTEGRATION_TESTS "DamBreak*:WallTreatments/*:Hydrostatic.*:Threads.*:Floating*:NeutralBody.*:Wedge*:BodyCoupling.*:DryTank.*:Restitution.*:Incline.*:BodyPair.*:Cli.*:Batch.*:RunOutput.*:Outflow.*:ViscousFlow.*:Materials.*")
 set(KEEL_STABILITY_TESTS "Stability.*:Resting.*")
 foreach(label unit integration stability)
   if(label STREQUAL "unit")
@@ -185,7 +185,7 @@ endforeach()
 # and SweepLoader in test_batch -> scene; test_cli, test_batch -> app; test_stability by case:
 # fluid-only -> sph, with bodies -> coupling, the killed run -> app. io: the tests that read what io/ writes (HDF5 snapshots, XDMF,
 # run.json; RunOutput: faults, signals and self-describing output), all through the executable. ctest warns about a test none of these match.
-set(KEEL_TESTS_sph "^(CellList|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamBreak|DamBreakWall|Threads|Hydrostatic)\\."
+set(KEEL_TESTS_sph "^(CellList|Outflow|Eos|Geometry|Kernels|LeapfrogVerlet|PairPass|DamBreak|DamBreakWall|Threads|Hydrostatic)\\."
                    "^(ViscousFlow|Periodic|Materials|IntegratedFields|PoiseuilleSeries|CouetteSeries|TaylorGreen|LaminarSps)\\."
                    "^Boundaries/LaminarSpsOnWalls\\."
                    "^(InitialFlow|Shifting|MovingWall)\\."
@@ -196,7 +196,7 @@ set(KEEL_TESTS_coupling "^(ImposedMotion|BodyCoupling|FloatingBox|FloatingCylind
 set(KEEL_TESTS_scene "^(SceneLoader|SweepLoader|BodyScene|EffectRegistry)\\.")
 set(KEEL_TESTS_io "^Cli\\.(DefaultRunCompletes|BlowUpEndsWithStatus3AndReadableOutput|BodyRunWritesBodyFiles|UnwritableOutputFolder)$"
                   "^Stability\\.KilledRunLeavesReadableOutput$" "^RunOutput\\.")
-set(KEEL_TESTS_app "^(Cli|Batch|RunOutput)\\." "^Stability\\.KilledRunLeavesReadableOutput$")
+set(KEEL_TESTS_app "^(Cli|Batch|RunOutput|Outflow)\\." "^Stability\\.KilledRunLeavesReadableOutput$")
 # viewer: Debian's ParaView (pvpython) opens a run's snapshots.xdmf with the reader it picks;
 # pvpython or Xvfb missing fails the test (scripts/install_deps.sh --viewer installs them)
 add_test(NAME Viewer.ParaViewReadsSnapshots

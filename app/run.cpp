@@ -77,6 +77,16 @@ void write_log(const std::string& dir, const Simulation& sim, const RunInfo& r) 
   log << "\n\n# resolved scene\n" << sim.scene().source_text << '\n';
 }
 
+// The end of the run, after the resolved scene: status, steps, and the fluid removed by outflow.
+void append_log_end(const std::string& dir, const RunInfo& r) {
+  std::ofstream log(fs::path(dir) / "log.txt", std::ios::app);
+  log << "\n# end\nstatus: " << r.status << (r.message.empty() ? "" : ": " + r.message) << "\nt = " << r.t_simulated
+      << " s after " << r.steps << " steps\n";
+  if (r.outflow_removed > 0)
+    log << "outflow: " << r.outflow_removed << " fluid particles left the domain and were removed, the first at t = "
+        << r.outflow_first_time << " s\n";
+}
+
 class Progress {
  public:
   explicit Progress(bool on) : on_(on && isatty(STDERR_FILENO)), start_(Clock::now()), last_(start_) {}
@@ -167,6 +177,7 @@ class Runner {
         next_snap += s.snapshot_interval;
       }
       progress.update(sim_);
+      report_first_outflow();
       report_every_few_seconds();
       return stop.received() == 0;
     });
@@ -185,6 +196,8 @@ class Runner {
     info.steps = sim_.steps();
     info.t_simulated = sim_.time();
     info.dt = dt_stats(dts_);
+    info.outflow_removed = sim_.outflow().removed;
+    info.outflow_first_time = sim_.outflow().first_time;
     if (bodies_) info.body_seconds = bodies_->seconds();
     info.dt_limits.clear();
     for (const DtLimitShare& l : sim_.dt_limit_shares()) info.dt_limits.emplace_back(l.name, l.share);
@@ -207,6 +220,14 @@ class Runner {
   void snapshot() {
     snaps_.write({sim_.time(), sim_.steps(), sim_.h()}, sim_.particles());
     if (body_out_) body_out_->record_surface(sim_.time(), sim_, *probes_);
+  }
+
+  // once, when the scene's outflow = "remove" first removes fluid (the count is in run.json)
+  void report_first_outflow() {
+    if (outflow_reported_ || sim_.outflow().removed == 0) return;
+    outflow_reported_ = true;
+    std::cout << "keel: fluid left the domain at t = " << sim_.outflow().first_time
+              << " s and is removed (domain.outflow = \"remove\")" << std::endl;
   }
 
   // A reader of run.json (a batch, a user) sees how far a long run has come.
@@ -240,6 +261,7 @@ class Runner {
   SnapshotWriter snaps_;
   std::vector<double> row_, probe_values_, dts_;
   double last_series_time_ = -1;
+  bool outflow_reported_ = false;
   Clock::time_point start_, last_report_;
 };
 
@@ -334,6 +356,7 @@ int run_scene(const RunOptions& opt) {
     runner.fill(info);
     info.ended = utc_now();
     write_run_json(dir, info);
+    append_log_end(dir, info);
   } catch (const OutputError& e) {
     return report_output_failure(dir, info, e.what());
   } catch (const fs::filesystem_error& e) {
@@ -341,7 +364,11 @@ int run_scene(const RunOptions& opt) {
   }
   std::cout << "keel: " << info.status << " at t = " << info.t_simulated << " s after " << info.steps
             << " steps in " << info.wall_seconds << " s (" << info.particle_steps_per_second / 1e6
-            << " M particle-steps/s)\nkeel: results in " << fs::absolute(dir).string()
+            << " M particle-steps/s)\n";
+  if (info.outflow_removed > 0)
+    std::cout << "keel: " << info.outflow_removed << " fluid particles left the domain and were removed, the first at t = "
+              << info.outflow_first_time << " s\n";
+  std::cout << "keel: results in " << fs::absolute(dir).string()
             << " (run.json, series.csv, snapshots.xdmf, log.txt)\n";
   return status;
 }

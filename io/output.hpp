@@ -35,6 +35,10 @@ struct RunInfo {
   double body_seconds = 0;  // of wall_seconds, spent in the body coupling and Bullet
   double dx = 0, h = 0, c0 = 0;  // the discretisation: spacing, smoothing length, sound speed
   DtStats dt;
+  // fluid particles removed for leaving the domain (scene outflow = "remove"), the first at
+  // outflow_first_time (s)
+  std::size_t outflow_removed = 0;
+  double outflow_first_time = 0;
   std::string started, ended;  // ISO 8601 UTC; `ended` empty while running
   long pid = 0;
   int threads = 1;

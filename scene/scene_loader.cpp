@@ -130,8 +130,9 @@ void read_time(const Section& s, Scene& scene) {
 }
 
 void read_domain(const Section& s, Scene& scene) {
-  s.allow({"min", "max", "periodic"});
+  s.allow({"min", "max", "periodic", "outflow"});
   std::tie(scene.domain_min, scene.domain_max) = s.box("m");
+  scene.outflow = s.choice("outflow", kOutflows, scene.outflow);
   for (const std::string& axis : s.texts("periodic")) {
     if (axis != "x" && axis != "z") s.fail("periodic", "expected an array of axis names, \"x\" and/or \"z\"");
     scene.periodic[axis == "x" ? 0 : 1] = true;

@@ -74,6 +74,11 @@ struct FluidRegion {
 inline constexpr Named<FluidRegion::Shape> kRegionShapes[] = {{"rectangle", FluidRegion::Shape::rectangle},
                                                               {"polygon", FluidRegion::Shape::polygon}};
 
+// What becomes of fluid that leaves the domain across an edge that is not periodic: a numerical
+// failure (exit 3), or removed from the run and counted (as DualSPHysics excludes such particles).
+enum class Outflow { fail, remove };
+inline constexpr Named<Outflow> kOutflows[] = {{"fail", Outflow::fail}, {"remove", Outflow::remove}};
+
 // How a probe interpolates the pressure: moving least squares, or a Shepard (normalised) sum.
 enum class PressureMethod { mls, shepard };
 inline constexpr Named<PressureMethod> kPressureMethods[] = {{"mls", PressureMethod::mls},
@@ -135,6 +140,7 @@ struct FluidScene {
   // [domain]; a periodic axis wraps the fluid from max back to min
   Vec2 domain_min{0, 0}, domain_max{0, 0};
   bool periodic[2] = {false, false};  // x, z
+  Outflow outflow = Outflow::fail;
 
   // [failure]: density band as a ratio of rho0
   double density_min_ratio = 0.5, density_max_ratio = 1.5;

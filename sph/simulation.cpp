@@ -183,6 +183,7 @@ void Simulation::step() {
   lap(times_.bodies);
   time_ = dt_ >= t_stop_ - time_ ? t_stop_ : time_ + dt_;  // the last step ends on t_stop_ exactly
   ++steps_;
+  if (scene_.outflow == Outflow::remove) remove_outflow();
   check_health();
   lap(times_.checks);
 }
@@ -194,6 +195,22 @@ void Simulation::shift() {
   shifting_->apply(p_, cells_, dt_);
 }
 
+// Along a periodic axis nothing leaves: the next step wraps it back.
+bool Simulation::outside_domain(std::size_t i) const {
+  return (!scene_.periodic[0] && (p_.x[i] < scene_.domain_min[0] || p_.x[i] > scene_.domain_max[0])) ||
+         (!scene_.periodic[1] && (p_.z[i] < scene_.domain_min[1] || p_.z[i] > scene_.domain_max[1]));
+}
+
+// The cell list drops them with every particle field, so the arrays and the cell ranges stay
+// consistent for the probes and the next step.
+void Simulation::remove_outflow() {
+  const std::size_t before = p_.size();
+  cells_.drop(p_, [this](std::size_t i) { return p_.kind[i] == static_cast<std::uint8_t>(Kind::fluid) && outside_domain(i); });
+  if (p_.size() == before) return;
+  if (outflow_.removed == 0) outflow_.first_time = time_;
+  outflow_.removed += before - p_.size();
+}
+
 // What is wrong with particle i, or nullptr.
 const char* Simulation::failure_of(std::size_t i) const {
   const double rho0 = fp_.eos_at(fp_.materials(p_), i).rho0;
@@ -202,9 +219,7 @@ const char* Simulation::failure_of(std::size_t i) const {
                       std::isfinite(p_.vz[i]) && std::isfinite(p_.rho[i]);
   const auto kind = static_cast<Kind>(p_.kind[i]);
   const bool fluid = kind == Kind::fluid;
-  // along a periodic axis nothing leaves: the next step wraps it back
-  const bool outside = (!scene_.periodic[0] && (p_.x[i] < scene_.domain_min[0] || p_.x[i] > scene_.domain_max[0])) ||
-                       (!scene_.periodic[1] && (p_.z[i] < scene_.domain_min[1] || p_.z[i] > scene_.domain_max[1]));
+  const bool outside = outside_domain(i);
   if (!finite) return "non-finite state (NaN or Inf)";
   if (fluid && (p_.rho[i] < lo || p_.rho[i] > hi)) return "density outside the failure band";
   if (fluid && outside) return "fluid particle left the domain";

@@ -2,7 +2,7 @@
 // The step: hooks at its start → sort by cell → the integrator's stages (each asks for rates:
 // wall pass, the passes the scene's effects add (sph/pre_pass.hpp), then the fused pair pass) →
 // particle shifting, if the scene has it (sph/shifting.hpp) → hooks at its end (bodies to n+1)
-// → failure check.
+// → removal of the fluid that left the domain, if the scene says so → failure check.
 #pragma once
 #include <chrono>
 #include <memory>
@@ -26,7 +26,8 @@
 
 namespace keel {
 
-// A numerical blow-up: NaN/Inf, density out of its band, fluid leaving the domain (exit 3).
+// A numerical blow-up: NaN/Inf, density out of its band, fluid leaving the domain unless the
+// scene removes it (exit 3).
 struct NumericalFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -40,6 +41,12 @@ struct PhaseTimes {
 struct DtLimitShare {
   std::string name;
   double share;
+};
+
+// Fluid particles removed for leaving the domain (scene outflow = remove), and when the first was.
+struct OutflowCount {
+  std::size_t removed = 0;
+  double first_time = 0;
 };
 
 struct EnergyBudget {
@@ -90,6 +97,7 @@ class Simulation final : private RateSource {
   // the passes run before the pair pass, in order
   const PrePasses& pre_passes() const { return pre_passes_; }
   std::vector<DtLimitShare> dt_limit_shares() const;
+  const OutflowCount& outflow() const { return outflow_; }
 
  private:
   enum Limit { kFixed, kForce, kAcoustic, kViscous, kLimits };
@@ -98,6 +106,8 @@ class Simulation final : private RateSource {
   void lap(double& into);  // adds the time since the last lap to `into`
   void run_hooks(StepPoint point);
   void shift();  // the scene's particle shifting at the end of the step
+  bool outside_domain(std::size_t i) const;
+  void remove_outflow();
   const char* failure_of(std::size_t i) const;
   void check_health() const;
 
@@ -117,6 +127,7 @@ class Simulation final : private RateSource {
   PhaseTimes times_;
   std::chrono::steady_clock::time_point mark_;
   long limit_steps_[kLimits] = {};
+  OutflowCount outflow_;
   double time_ = 0, dt_ = 0;
   double t_stop_ = 1e300;  // the end time of run_to: the step that reaches it ends on it
   long steps_ = 0;

@@ -1,8 +1,8 @@
 // What `keel run` leaves in its output folder when things go wrong and when they go right: a disk
 // that fills up, output paths that turn bad during the run, SIGTERM and SIGINT, a killed batch, an
-// output folder of another run; and the self-describing output of a completed run (units, mass,
-// h and step in the snapshots, run.json's discretisation and dt statistics, the last frame and
-// series row at t_end exactly).
+// output folder of another run; the self-describing output of a completed run (units, mass, h and
+// step in the snapshots, run.json's discretisation and dt statistics, the last frame and series
+// row at t_end exactly); fluid leaving the domain under outflow = "remove".
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -294,6 +294,39 @@ TEST(RunOutput, OutputDescribesItself) {
   EXPECT_LE(std::stod(dt[2]), std::stod(dt[3]));
   const std::regex iso("\"(started|ended)\": \"\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ\"");
   EXPECT_EQ(std::distance(std::sregex_iterator(run.begin(), run.end(), iso), std::sregex_iterator()), 2) << run;
+}
+
+// Walls lowered to 6 cm: the column spills over the left wall and out of the domain at once.
+// Under outflow = "remove" (the dam break's choice) the run completes, counts what it removed
+// (run.json, log.txt) and the later snapshots hold fewer particles.
+TEST(Outflow, FluidLeavingTheDomainIsRemovedAndCounted) {
+  const fs::path dir = scratch("outflow"), out = dir / "out";
+  const Result r = run_keel("run --out " + out.string() + " --set case.t_end=0.2 --set particles.dx=0.0057 " +
+                                "--set 'walls.0.max=[0.4,0.06]' --threads 1",
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string run = slurp(out / "run.json");
+  EXPECT_NE(run.find("\"status\": \"completed\""), std::string::npos) << run;
+  const double removed = json_number(run, "outflow_removed"), first = json_number(run, "outflow_first_time");
+  EXPECT_GT(removed, 0) << run;
+  EXPECT_GT(first, 0) << run;
+  EXPECT_LT(first, 0.2) << run;
+  EXPECT_NE(slurp(out / "log.txt").find("were removed, the first at t = "), std::string::npos);
+  const std::string xdmf = slurp(out / "snapshots.xdmf");
+  const std::size_t total = static_cast<std::size_t>(json_number(run, "total"));
+  const std::string last = "NumberOfElements=\"" + std::to_string(total - static_cast<std::size_t>(removed)) + "\"";
+  EXPECT_NE(xdmf.rfind(last), std::string::npos) << "the last frame holds the particles that are left";
+  EXPECT_TRUE(hdf5_readable(out / "snapshots/snap_00002.h5"));
+}
+
+// The default scene (a coarser dam break) runs on to 2 s, long after the run-up reaches the far wall.
+TEST(Outflow, DamBreakRunsToTwoSeconds) {
+  const fs::path dir = scratch("dam_break_long"), out = dir / "out";
+  const Result r = run_keel("run " + std::string(KEEL_SOURCE_DIR) + "/cases/dam_break.toml --out " + out.string() +
+                                " --set case.t_end=2 --set particles.dx=0.0057 --set output.snapshot_interval=0.5 --threads 1",
+                            dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json_number(slurp(out / "run.json"), "t_simulated"), 2);
 }
 
 }  // namespace
