@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "app/body_output.hpp"
 #include "app/child_processes.hpp"
@@ -293,9 +294,10 @@ int advance(Runner& runner, RunInfo& info, Progress& progress, const StopSignals
 }
 
 // A file of the output could not be written: the run stops with what it wrote intact and says
-// so in run.json, if run.json itself can still be written.
-int report_output_failure(const std::string& dir, RunInfo& info, const std::string& what) {
+// so in run.json (with how far it came, if it had started), if run.json itself can still be written.
+int report_output_failure(const std::string& dir, const Runner* runner, RunInfo& info, const std::string& what) {
   std::cerr << "keel: output failure: " << what << '\n';
+  if (runner) runner->fill(info);
   info.status = "output_error";
   info.message = what;
   info.ended = utc_now();
@@ -345,22 +347,23 @@ int run_scene(const RunOptions& opt) {
   info.status = "running";
   const StopSignals stop;  // from here a Ctrl-C or SIGTERM ends the run after its current step
   int status = 0;
+  std::unique_ptr<Runner> runner;
   try {
     write_run_json(dir, info);
     write_log(dir, *coupled.sim, info);
     std::cout << "keel: " << info.n_fluid << " fluid + " << info.n_wall << " wall + " << info.n_body
               << " body particles, t_end = " << info.t_end << " s, " << info.threads << " thread(s)\n";
-    Runner runner(coupled, dir, info);
+    runner = std::make_unique<Runner>(coupled, dir, info);
     Progress progress(opt.progress);
-    status = advance(runner, info, progress, stop);
-    runner.fill(info);
+    status = advance(*runner, info, progress, stop);
+    runner->fill(info);
     info.ended = utc_now();
     write_run_json(dir, info);
     append_log_end(dir, info);
   } catch (const OutputError& e) {
-    return report_output_failure(dir, info, e.what());
+    return report_output_failure(dir, runner.get(), info, e.what());
   } catch (const fs::filesystem_error& e) {
-    return report_output_failure(dir, info, e.what());
+    return report_output_failure(dir, runner.get(), info, e.what());
   }
   std::cout << "keel: " << info.status << " at t = " << info.t_simulated << " s after " << info.steps
             << " steps in " << info.wall_seconds << " s (" << info.particle_steps_per_second / 1e6
