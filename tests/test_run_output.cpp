@@ -199,7 +199,9 @@ TEST(RunOutput, KilledBatchTakesItsRunWithIt) {
                        << "\"\n[[runs]]\nname = \"long\"\nset = [\"case.t_end=5\"]\n";
   const pid_t batch = start_keel({"batch", sweep.string()}, dir);
   const fs::path run_dir = out / "00000_long";
-  ASSERT_TRUE(wait_until([&] { return json_number(slurp(run_dir / "run.json"), "pid") > 0; }));
+  const bool started = wait_until([&] { return json_number(slurp(run_dir / "run.json"), "pid") > 0; });
+  if (!started) kill(batch, SIGKILL);
+  ASSERT_TRUE(started);
   EXPECT_NE(slurp(out / "summary.csv").find(",running,"), std::string::npos) << slurp(out / "summary.csv");
   const auto child = static_cast<pid_t>(json_number(slurp(run_dir / "run.json"), "pid"));
   kill(batch, SIGKILL);
@@ -212,6 +214,25 @@ TEST(RunOutput, KilledBatchTakesItsRunWithIt) {
   EXPECT_TRUE(wait_until([&] { return slurp(run_dir / "run.json").find("\"interrupted\"") != std::string::npos; }, 10))
       << slurp(run_dir / "run.json");
   if (!gone()) kill(child, SIGKILL);
+}
+
+// A batch stopped by SIGTERM: its run ends interrupted, and the summary row gives the steps and
+// the time it reached.
+TEST(RunOutput, InterruptedBatchRowShowsHowFarTheRunCame) {
+  const fs::path dir = scratch("batch_sigterm"), out = dir / "out";
+  const fs::path sweep = dir / "sweep.toml";
+  std::ofstream(sweep) << "scene = \"" << KEEL_SOURCE_DIR << "/cases/dam_break.toml\"\nout = \"" << out.string()
+                       << "\"\n[[runs]]\nname = \"long\"\nset = [\"case.t_end=5\"]\n";
+  const pid_t batch = start_keel({"batch", sweep.string()}, dir);
+  const bool stepping = wait_until([&] { return json_number(slurp(out / "00000_long/run.json"), "steps") > 0; });
+  kill(batch, SIGTERM);
+  ASSERT_TRUE(stepping);
+  EXPECT_EQ(exit_status_of(batch), 128 + SIGTERM);
+  const std::string summary = slurp(out / "summary.csv");
+  std::smatch row;
+  ASSERT_TRUE(std::regex_search(summary, row, std::regex(",interrupted,143,([0-9]+),([0-9.e+-]+),"))) << summary;
+  EXPECT_GT(std::stol(row[1]), 0) << summary;
+  EXPECT_GT(std::stod(row[2]), 0) << summary;
 }
 
 // A folder that holds another run's output is refused; --overwrite clears it (stale snapshots
