@@ -2,12 +2,13 @@
 // The step: hooks at its start → sort by cell → the integrator's stages (each asks for rates:
 // wall pass, the passes the scene's effects add (sph/pre_pass.hpp), then the fused pair pass) →
 // particle shifting, if the scene has it (sph/shifting.hpp) → hooks at its end (bodies to n+1)
-// → failure check.
+// → removal of the fluid that left the domain, if the scene says so → failure check.
 #pragma once
 #include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sph/boundary/adami_wall.hpp"
@@ -25,7 +26,8 @@
 
 namespace keel {
 
-// A numerical blow-up: NaN/Inf, density out of its band, fluid leaving the domain (exit 3).
+// A numerical blow-up: NaN/Inf, density out of its band, fluid leaving the domain unless the
+// scene removes it (exit 3).
 struct NumericalFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -41,6 +43,12 @@ struct DtLimitShare {
   double share;
 };
 
+// Fluid particles removed for leaving the domain (scene outflow = remove), and when the first was.
+struct OutflowCount {
+  std::size_t removed = 0;
+  double first_time = 0;
+};
+
 struct EnergyBudget {
   double kinetic = 0, potential = 0, compression = 0, fluid_mass = 0;
 };
@@ -53,14 +61,21 @@ class Simulation final : private RateSource {
   Simulation(const FluidScene& scene, const Discretisation& d, std::unique_ptr<StepHook> bodies);
 
   void step();  // throws NumericalFailure
-  // The time loop of every caller: steps until t_end (to round-off), calling after_step() after
-  // each step.
+  // The time loop of every caller: steps until t_end (to round-off), the last step shortened to
+  // end on it, calling after_step() after each step; an after_step() that returns a bool stops
+  // the loop by returning false.
   template <class AfterStep>
   void run_to(double t_end, AfterStep&& after_step) {
+    t_stop_ = t_end;
     while (time_ < t_end - 1e-12) {
       step();
-      after_step();
+      if constexpr (std::is_same_v<std::invoke_result_t<AfterStep>, bool>) {
+        if (!after_step()) break;
+      } else {
+        after_step();
+      }
     }
+    t_stop_ = 1e300;
   }
   void run_to(double t_end) {
     run_to(t_end, [] {});
@@ -82,6 +97,7 @@ class Simulation final : private RateSource {
   // the passes run before the pair pass, in order
   const PrePasses& pre_passes() const { return pre_passes_; }
   std::vector<DtLimitShare> dt_limit_shares() const;
+  const OutflowCount& outflow() const { return outflow_; }
 
  private:
   enum Limit { kFixed, kForce, kAcoustic, kViscous, kLimits };
@@ -90,6 +106,8 @@ class Simulation final : private RateSource {
   void lap(double& into);  // adds the time since the last lap to `into`
   void run_hooks(StepPoint point);
   void shift();  // the scene's particle shifting at the end of the step
+  bool outside_domain(std::size_t i) const;
+  void remove_outflow();
   const char* failure_of(std::size_t i) const;
   void check_health() const;
 
@@ -109,7 +127,9 @@ class Simulation final : private RateSource {
   PhaseTimes times_;
   std::chrono::steady_clock::time_point mark_;
   long limit_steps_[kLimits] = {};
+  OutflowCount outflow_;
   double time_ = 0, dt_ = 0;
+  double t_stop_ = 1e300;  // the end time of run_to: the step that reaches it ends on it
   long steps_ = 0;
 };
 
