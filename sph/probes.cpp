@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "sph/effects/registry.hpp"
+#include "sph/wall_geometry.hpp"
 
 namespace keel {
 namespace {
@@ -17,12 +18,14 @@ template <class Kernel>
 class Probes final : public ProbeSampler {
  public:
   Probes(const FluidScene& s, const Discretisation& d, Kernel k)
-      : probes_(s.probes), z_min_(s.domain_min[1]), z_max_(s.domain_max[1]), dx_(d.dx), kernel_(k) {}
+      : probes_(s.probes), z_max_(s.domain_max[1]), dx_(d.dx), kernel_(k) {
+    for (const Probe& pr : probes_) floor_.push_back(pr.type == Probe::Type::height ? floor_under(s, pr.x) : 0.0);
+  }
 
   void sample(const Particles& p, const CellList& cells, const std::vector<RigidPose>& poses,
               std::vector<double>& out) const override {
     out.resize(probes_.size());
-    for (std::size_t k = 0; k < probes_.size(); ++k) out[k] = value(probes_[k], p, cells, poses);
+    for (std::size_t k = 0; k < probes_.size(); ++k) out[k] = value(k, p, cells, poses);
   }
 
   // Shepard: Σ p W V / Σ W V. MLS: linear fit p ≈ β0 + β1 Δx + β2 Δz weighted by W V, value β0
@@ -67,17 +70,26 @@ class Probes final : public ProbeSampler {
     return c;
   }
 
-  // Water height at x: the highest point of the vertical line where the fluid colour
-  // function Σ V W reaches ½ (the free surface of a kernel-smoothed indicator).
-  double height(const Particles& p, const CellList& cells, double x) const {
+  // The highest wall surface under a gauge with its material below (the floor, or the top of
+  // an obstacle), where a dry gauge reads; the bottom of the domain if there is none.
+  static double floor_under(const FluidScene& s, double x) {
+    double floor = s.domain_min[1];
+    for (double z : floors_at(s.walls, x))
+      if (z < s.domain_max[1]) floor = std::max(floor, z);
+    return floor;
+  }
+
+  // Water height at x: the highest point of the vertical line, down to the floor, where the
+  // fluid colour function Σ V W reaches ½ (the free surface of a kernel-smoothed indicator).
+  double height(const Particles& p, const CellList& cells, double x, double floor) const {
     const double step = 0.25 * dx_;
-    for (double z = z_max_; z >= z_min_; z -= step) {
+    for (double z = z_max_; z >= floor; z -= step) {
       const double c = colour(p, cells, x, z);
       if (c < 0.5) continue;
       const double above = colour(p, cells, x, z + step);
-      return z + step * (c - 0.5) / std::max(c - above, 1e-12);
+      return std::max(floor, z + step * (c - 0.5) / std::max(c - above, 1e-12));
     }
-    return z_min_;
+    return floor;
   }
 
   // Surge front: rightmost fluid particle within 3 dx of the floor line z, plus half a spacing.
@@ -102,18 +114,20 @@ class Probes final : public ProbeSampler {
     return sum * len / n;
   }
 
-  double value(const Probe& pr, const Particles& p, const CellList& cells, const std::vector<RigidPose>& poses) const {
+  double value(std::size_t k, const Particles& p, const CellList& cells, const std::vector<RigidPose>& poses) const {
+    const Probe& pr = probes_[k];
     if (pr.type == Probe::Type::pressure) {
       const Vec2 at = pr.body < 0 ? pr.position : poses[pr.body].carry(pr.position[0], pr.position[1]);
       return pressure_at(p, cells, at[0], at[1], pr.method == PressureMethod::mls);
     }
-    if (pr.type == Probe::Type::height) return height(p, cells, pr.x);
+    if (pr.type == Probe::Type::height) return height(p, cells, pr.x, floor_[k]);
     if (pr.type == Probe::Type::front) return front(p, pr.z);
     return wall_force(pr, p, cells);
   }
 
   std::vector<Probe> probes_;
-  double z_min_, z_max_, dx_;  // a height gauge scans the domain from top to bottom
+  std::vector<double> floor_;  // of each height gauge (floor_under)
+  double z_max_, dx_;          // a height gauge scans from the top of the domain to its floor
   Kernel kernel_;
 };
 

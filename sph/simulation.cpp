@@ -93,7 +93,7 @@ Simulation::Simulation(const FluidScene& scene, const Discretisation& d, std::un
     int noslip = -1;
     if (needs_noslip_velocity(scene_)) {
       noslip = static_cast<int>(p_.add_field("vx_noslip", kWork));
-      p_.add_field("vz_noslip", kWork);
+      noslip_fields_ = {static_cast<std::size_t>(noslip), p_.add_field("vz_noslip", kWork)};
     }
     wall_pass_ = build_wall_pass(scene_, fp_, vol, noslip);
   }
@@ -127,7 +127,10 @@ void Simulation::evaluate() {
   for (std::size_t i = 0; i < n; ++i)
     if (dynamic || p_.kind[i] == static_cast<std::uint8_t>(Kind::fluid)) p_.p[i] = fp_.eos_at(mat, i).pressure(p_.rho[i]);
   if (wall_pass_) wall_pass_->apply(p_, cells_);
-  if (periodic_ && wall_pass_) periodic_->refresh(p_);  // the images take their walls' new pressure
+  if (periodic_ && wall_pass_) {  // the images take their walls' new pressure and no-slip velocity
+    periodic_->refresh(p_);
+    periodic_->copy(p_, noslip_fields_);
+  }
   for (auto& pass : pre_passes_) {
     pass->compute(p_, cells_);
     if (periodic_) periodic_->copy(p_, pass->outputs());

@@ -118,6 +118,7 @@ class Simulation final : private RateSource {
   CellList cells_;
   std::unique_ptr<InteractionPass> interaction_;
   std::unique_ptr<WallPressurePass> wall_pass_;
+  std::vector<std::size_t> noslip_fields_;  // vx_noslip, vz_noslip when the wall pass fills them
   PrePasses pre_passes_;
   std::unique_ptr<ShiftingPass> shifting_;  // null unless the scene names a shifting effect
   std::unique_ptr<PeriodicImages> periodic_;  // null unless the domain has a periodic axis

@@ -1,6 +1,7 @@
 // Scene walls as segments and arcs; see wall_geometry.hpp.
 #include "sph/wall_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -44,6 +45,38 @@ WallSurface wall_surface(const WallShape& w, double corner) {
   const double deg = std::numbers::pi / 180.0;
   return {{}, WallArc{w.center, w.radius, w.start_deg * deg, w.end_deg * deg,
                       w.side == WallShape::Side::outside ? 1.0 : -1.0}};
+}
+
+namespace {
+
+void segment_floors(const WallSegment& s, double x, std::vector<double>& out) {
+  const double lo = std::min(s.a[0], s.b[0]), hi = std::max(s.a[0], s.b[0]);
+  if (s.into[1] >= 0 || hi <= lo || x < lo || x > hi) return;
+  out.push_back(s.a[1] + (x - s.a[0]) * (s.b[1] - s.a[1]) / (s.b[0] - s.a[0]));
+}
+
+void arc_floors(const WallArc& arc, double x, std::vector<double>& out) {
+  const double dx = x - arc.centre[0], dz2 = arc.radius * arc.radius - dx * dx;
+  if (dz2 < 0) return;
+  const double half = 0.5 * std::abs(arc.to - arc.from), mid = 0.5 * (arc.from + arc.to);
+  for (const double dz : {std::sqrt(dz2), -std::sqrt(dz2)}) {
+    // on the arc: within half its span of its middle angle (any angle for a whole circle)
+    const double off = std::abs(std::remainder(std::atan2(dz, dx) - mid, 2 * std::numbers::pi));
+    const bool on_arc = half >= std::numbers::pi - 1e-12 || off <= half + 1e-12;
+    if (on_arc && arc.into * dz < 0) out.push_back(arc.centre[1] + dz);  // material below: into·ẑ < 0
+  }
+}
+
+}  // namespace
+
+std::vector<double> floors_at(const std::vector<WallShape>& walls, double x) {
+  std::vector<double> out;
+  for (const WallShape& w : walls) {
+    const WallSurface s = wall_surface(w, 0.0);
+    for (const WallSegment& seg : s.segments) segment_floors(seg, x, out);
+    if (s.arc) arc_floors(*s.arc, x, out);
+  }
+  return out;
 }
 
 }  // namespace keel

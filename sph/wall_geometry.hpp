@@ -33,4 +33,8 @@ struct WallSurface {
 // material, so that a wall of that thickness has closed corners.
 WallSurface wall_surface(const WallShape& w, double corner);
 
+// The heights at which the vertical line through x crosses a surface of the walls with the
+// material below it (a floor, the top of an obstacle), in no order.
+std::vector<double> floors_at(const std::vector<WallShape>& walls, double x);
+
 }  // namespace keel

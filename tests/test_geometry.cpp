@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "sph/geometry.hpp"
+#include "sph/wall_geometry.hpp"
 
 namespace keel {
 namespace {
@@ -67,6 +68,26 @@ TEST(Geometry, PolylineLayersOnTheChosenSide) {
     EXPECT_EQ(p.size(), 200u);
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_GT(side == WallShape::Side::left ? p.z[i] : -p.z[i], 0.0);
   }
+}
+
+// Where a height gauge stops: the crossings of its line with surfaces that have their material
+// below (a tank's floor, the top of a post), not those with it above (a lid, the tank's top).
+TEST(Geometry, FloorsUnderAGaugeAreTheSurfacesWithMaterialBelow) {
+  WallShape tank;
+  tank.shape = WallShape::Shape::arc, tank.center = {0, 0.5}, tank.radius = 0.5, tank.side = WallShape::Side::outside;
+  std::vector<double> f = floors_at({tank}, 0.3);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NEAR(f[0], 0.1, 1e-12);
+  WallShape post = tank;
+  post.center = {0, 0}, post.radius = 0.2, post.side = WallShape::Side::inside, post.start_deg = 0, post.end_deg = 180;
+  f = floors_at({post}, 0.1);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NEAR(f[0], std::sqrt(0.03), 1e-12);
+  post.start_deg = 180, post.end_deg = 360;
+  EXPECT_TRUE(floors_at({post}, 0.1).empty()) << "the lower half of a post has its material above";
+  WallShape box;
+  box.min = {0, 0}, box.max = {1, 1}, box.open_top = false;
+  EXPECT_EQ(floors_at({box}, 0.5), std::vector<double>{0.0}) << "the lid has its material above";
 }
 
 TEST(Geometry, FluidInBoxIsOneSpacingFromTheWalls) {

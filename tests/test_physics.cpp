@@ -39,6 +39,23 @@ TEST(Hydrostatic, VerletStaysAtRestWithHydrostaticBottomPressure) {
   expect_hydrostatic_rest({"time.integrator=\"verlet\""});
 }
 
+// At t = 0 a gauge in the column reads its top, 2a, and a dry one the tank floor z = 0 (not the
+// bottom of the domain, 2 cm lower); with a step on the floor, a dry gauge over it reads its top.
+TEST(DamBreak, HeightGaugesReadTheColumnOrTheFloorUnderThem) {
+  const std::string gauges =
+      "probes=[{name=\"column\", type=\"height\", x=0.03}, {name=\"dry\", type=\"height\", x=0.3}, "
+      "{name=\"step\", type=\"height\", x=0.35}]";
+  const std::string step = "walls=[{shape=\"box\", min=[0.0, 0.0], max=[0.4, 0.18]}, "
+                           "{shape=\"polyline\", points=[[0.33, 0.0], [0.33, 0.05], [0.37, 0.05], [0.37, 0.0]], side=\"right\"}]";
+  const Scene s = load_case("dam_break.toml", {"particles.dx=0.0028575", gauges, step});
+  const Simulation sim(s);
+  std::vector<double> values;
+  build_probes(s, sim.discretisation())->sample(sim.particles(), sim.cells(), {}, values);
+  EXPECT_NEAR(values[0], 0.1143, 0.5 * s.dx);
+  EXPECT_EQ(values[1], 0.0);
+  EXPECT_NEAR(values[2], 0.05, 1e-12);
+}
+
 // Front Z = x/a against T = t sqrt(2g/a), a = 57.15 mm, at a/dx = 20.
 std::vector<double> dam_break_errors(const std::string& reference_file, const std::string& integrator = "symplectic") {
   const double a = 0.05715, g = 9.81, tscale = std::sqrt(2 * g / a);

@@ -52,8 +52,9 @@ std::vector<double> errors_at(const std::string& file, const std::vector<double>
 
 constexpr double kL = 1e-3, kNu = 1e-6;
 
-// At L/40 (measured: 0.41%, 0.47% and 0.51% of u_max at t = 0.1, 0.2 and 1 s; with the usual
-// η² = 0.01 h² in the Morris term the steady error is 1.0%, with dynamic walls 8%).
+// At L/40 (measured against the steady profile at 1 s: 0.36% of u_max, 0.52% when the periodic
+// images of the walls keep their own velocity in place of their originals' no-slip velocity; with
+// the usual η² = 0.01 h² in the Morris term the error is 1.0%, with dynamic walls 8%).
 TEST(ViscousFlow, PoiseuilleStartUpWithin1PercentOfMorrisSeries) {
   const double F = 1e-4, u_max = F * kL * kL / (8 * kNu);
   const auto exact = [&](double z, double t) { return analytic::poiseuille_u(z, t, F, kNu, kL); };
@@ -80,7 +81,8 @@ TEST(ViscousFlow, PoiseuilleWithLaminarSpsWithin1PercentOfMorrisSeries) {
   EXPECT_LT(max_nu_t, 1e-5 * kNu);
 }
 
-// At L/40 (measured: 0.15%, 0.11% and 0.09% of U at t = 0.1, 0.2 and 1 s).
+// At L/40 (measured against the steady profile at 1 s: 0.05% of U; 0.09% when the periodic
+// images of the walls keep their own velocity).
 TEST(ViscousFlow, CouetteStartUpWithin1PercentOfSeries) {
   const double U = 1.25e-5;
   const auto exact = [&](double z, double t) { return analytic::couette_u(z, t, U, kNu, kL); };
