@@ -71,22 +71,6 @@ std::pair<const char*, int> xdmf_type(FieldInfo::Type t) {
   return {"Float", 8};
 }
 
-// The SI unit of a particle field ("1": a number without unit; 2D, so mass and force are per
-// metre of depth). A copy of a field (x_start, vx_prev, vx_noslip) has the unit of the field.
-std::string field_unit(std::string name) {
-  for (const char* suffix : {"_start", "_prev", "_noslip"}) {
-    const std::string s = suffix;
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) name.resize(name.size() - s.size());
-  }
-  static const std::pair<const char*, const char*> units[] = {
-      {"x", "m"}, {"z", "m"}, {"xyz", "m"}, {"vx", "m/s"}, {"vz", "m/s"}, {"rho", "kg/m^3"}, {"p", "Pa"},
-      {"m", "kg/m"}, {"kind", "1"}, {"id", "1"}, {"vertices", "1"}, {"material", "1"}, {"ax", "m/s^2"}, {"az", "m/s^2"},
-      {"drho", "kg/m^3/s"}, {"nu_t", "m^2/s"}, {"wall_volume", "m^2"}};
-  for (const auto& [field, unit] : units)
-    if (name == field) return unit;
-  return "unknown";
-}
-
 // HDF5 calls return a negative number on failure; its own error stack is not printed (keel
 // turns the failure into one message).
 hid_t checked(hid_t result, const std::string& what) {
@@ -118,13 +102,13 @@ void number_attribute(hid_t object, const char* name, hid_t type, T value, const
 
 // A dataset of `rows` x `columns` values (one column: a 1D dataset), with its unit.
 template <class T>
-void dataset(hid_t file, const std::string& name, const std::vector<T>& v, std::size_t columns,
+void dataset(hid_t file, const std::string& name, const std::vector<T>& v, std::size_t columns, const std::string& unit,
              const std::string& path) {
   const hsize_t dims[2] = {v.size() / columns, columns};
   const hid_t space = H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr);
   const hid_t set = H5Dcreate2(file, name.c_str(), hdf5_type(v), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const bool ok = set >= 0 && (v.empty() || H5Dwrite(set, hdf5_type(v), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
-  if (ok) string_attribute(set, "units", field_unit(name), path);
+  if (ok) string_attribute(set, "units", unit, path);
   if (set >= 0) H5Dclose(set);
   H5Sclose(space);
   if (!ok) throw OutputError("cannot write dataset " + name + " of " + path);
@@ -332,19 +316,19 @@ std::vector<char> SnapshotWriter::snapshot_image(const std::string& path, const 
 void SnapshotWriter::fill_snapshot(hid_t file, const std::string& path, const SnapshotStamp& stamp, const Particles& p) {
   std::vector<double> xyz(3 * p.size());
   for (std::size_t i = 0; i < p.size(); ++i) xyz[3 * i] = p.x[i], xyz[3 * i + 1] = 0.0, xyz[3 * i + 2] = p.z[i];
-  dataset(file, "x", p.x, 1, path);
-  dataset(file, "z", p.z, 1, path);
-  dataset(file, "m", p.m, 1, path);
-  dataset(file, "xyz", xyz, 3, path);
+  dataset(file, "x", p.x, 1, "m", path);
+  dataset(file, "z", p.z, 1, "m", path);
+  dataset(file, "m", p.m, 1, "kg/m", path);
+  dataset(file, "xyz", xyz, 3, "m", path);
   // the XDMF topology: vertex k is point k (without it the Xdmf3 readers make no cells)
   std::vector<std::int64_t> vertices(p.size());
   std::iota(vertices.begin(), vertices.end(), 0);
-  dataset(file, "vertices", vertices, 1, path);
+  dataset(file, "vertices", vertices, 1, "1", path);
   types_.clear();
   for (const std::string& field : fields_)
     p.for_each_field(0, [&](const FieldInfo& info, const auto& v) {
       if (info.name != field) return;
-      dataset(file, field, v, 1, path);
+      dataset(file, field, v, 1, info.unit, path);
       types_.push_back(info.type);
     });
   number_attribute(file, "time", H5T_NATIVE_DOUBLE, stamp.t, path);

@@ -5,18 +5,21 @@ namespace keel {
 
 Particles::Particles() {
   using T = FieldInfo::Type;
-  const auto member = [this](const char* name, unsigned flags, std::vector<double> Particles::*v) {
-    table_.push_back({name, flags, T::f64, v, -1});
+  const auto member = [this](const char* name, const char* unit, unsigned flags, std::vector<double> Particles::*v) {
+    table_.push_back({name, flags, T::f64, v, -1, -1, unit});
   };
-  for (auto [name, v] : {std::pair{"x", &Particles::x}, {"z", &Particles::z}, {"vx", &Particles::vx},
-                         {"vz", &Particles::vz}, {"rho", &Particles::rho}, {"p", &Particles::p}})
-    member(name, kSorted | kSnapshot, v);
-  member("m", kSorted, &Particles::m);
-  table_.push_back({"kind", kSorted | kSnapshot, T::u8, nullptr, -1});
-  table_.push_back({"id", kSorted | kSnapshot, T::i64, nullptr, -1});
-  member("ax", kSorted, &Particles::ax);  // a body particle's rigid acceleration lives across steps
-  member("az", kSorted, &Particles::az);
-  member("drho", kWork, &Particles::drho);
+  member("x", "m", kSorted | kSnapshot, &Particles::x);
+  member("z", "m", kSorted | kSnapshot, &Particles::z);
+  member("vx", "m/s", kSorted | kSnapshot, &Particles::vx);
+  member("vz", "m/s", kSorted | kSnapshot, &Particles::vz);
+  member("rho", "kg/m^3", kSorted | kSnapshot, &Particles::rho);
+  member("p", "Pa", kSorted | kSnapshot, &Particles::p);
+  member("m", "kg/m", kSorted, &Particles::m);
+  table_.push_back({"kind", kSorted | kSnapshot, T::u8, nullptr, -1, -1, "1"});
+  table_.push_back({"id", kSorted | kSnapshot, T::i64, nullptr, -1, -1, "1"});
+  member("ax", "m/s^2", kSorted, &Particles::ax);  // a body particle's rigid acceleration lives across steps
+  member("az", "m/s^2", kSorted, &Particles::az);
+  member("drho", "kg/m^3/s", kWork, &Particles::drho);
 }
 
 void Particles::allocate_work() {
@@ -25,16 +28,16 @@ void Particles::allocate_work() {
   for (auto& f : fields) f.resize(n, 0.0);
 }
 
-std::size_t Particles::add_field(const std::string& name, unsigned flags) {
+std::size_t Particles::add_field(const std::string& name, const std::string& unit, unsigned flags) {
   if (find(name)) throw std::logic_error("particle field \"" + name + "\" added twice");
   fields.emplace_back(size(), 0.0);
-  table_.push_back({name, flags, FieldInfo::Type::f64, nullptr, static_cast<int>(fields.size() - 1)});
+  table_.push_back({name, flags, FieldInfo::Type::f64, nullptr, static_cast<int>(fields.size() - 1), -1, unit});
   return fields.size() - 1;
 }
 
-std::size_t Particles::add_integrated_field(const std::string& name) {
-  const std::size_t k = add_field(name, kSorted | kIntegrated);
-  const std::size_t rate = add_field("d" + name + "/dt", kWork);
+std::size_t Particles::add_integrated_field(const std::string& name, const std::string& unit) {
+  const std::size_t k = add_field(name, unit, kSorted | kIntegrated);
+  const std::size_t rate = add_field("d" + name + "/dt", unit + "/s", kWork);
   table_[table_.size() - 2].rate = static_cast<int>(rate);
   return k;
 }

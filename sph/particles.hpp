@@ -33,6 +33,7 @@ struct FieldInfo {
   std::vector<double> Particles::*member = nullptr;  // a member field, or
   int extra = -1;                                     // the index of an added field in `fields`
   int rate = -1;  // kIntegrated: the index in `fields` of its time derivative (a work field)
+  std::string unit;  // SI, per metre of depth where it applies (kg/m, N/m): written with it
 };
 
 struct Particles {
@@ -58,11 +59,11 @@ struct Particles {
   // Size the rate arrays and every added field to the particle count (no allocation in a step).
   void allocate_work();
 
-  // A new field of size(), zero; returns its index in `fields`. Names are unique.
-  std::size_t add_field(const std::string& name, unsigned flags = kSorted);
-  // A field the integrators advance for fluid particles, with its rate field "d<name>/dt" that a
-  // pass fills in each rate evaluation (e.g. a stress tensor's components); returns its index.
-  std::size_t add_integrated_field(const std::string& name);
+  // A new field of size(), zero, in `unit`; returns its index in `fields`. Names are unique.
+  std::size_t add_field(const std::string& name, const std::string& unit, unsigned flags = kSorted);
+  // A field the integrators advance for fluid particles, with its rate field "d<name>/dt" (in
+  // unit/s) that a pass fills in each rate evaluation (e.g. a stress tensor's components).
+  std::size_t add_integrated_field(const std::string& name, const std::string& unit);
   // the table entry of `name`, or null
   const FieldInfo* find(const std::string& name) const;
   const std::vector<FieldInfo>& table() const { return table_; }

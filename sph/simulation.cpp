@@ -55,7 +55,7 @@ Particles generate(const FluidScene& s, const Discretisation& d, StepHook* bodie
   std::vector<double> material;
   build_particles(s, d, p, solids ? *solids : none, &material);
   if (s.materials.size() > 1) {
-    fp.material = static_cast<int>(p.add_field("material", kSorted | kSnapshot));
+    fp.material = static_cast<int>(p.add_field("material", "1", kSorted | kSnapshot));
     p.fields[static_cast<std::size_t>(fp.material)] = material;
   }
   return p;
@@ -76,8 +76,8 @@ Simulation::Simulation(const FluidScene& scene, const Discretisation& d, std::un
       cells_(make_cells(scene, p_, d.support)) {
   start_initial_flow(scene_, fp_, p_);
   if (bodies) {
-    fp_.body_force = static_cast<int>(p_.add_field("fluid_force_px", kWork));
-    for (const char* name : {"fluid_force_pz", "fluid_force_vx", "fluid_force_vz"}) p_.add_field(name, kWork);
+    fp_.body_force = static_cast<int>(p_.add_field("fluid_force_px", "N/m", kWork));
+    for (const char* name : {"fluid_force_pz", "fluid_force_vx", "fluid_force_vz"}) p_.add_field(name, "N/m", kWork);
     hooks_.push_back(std::move(bodies));
   }
   interaction_ = build_interaction(scene_, fp_);
@@ -88,12 +88,12 @@ Simulation::Simulation(const FluidScene& scene, const Discretisation& d, std::un
     integrator_->set_materials(std::move(rho0_of), static_cast<std::size_t>(fp_.material));
   }
   if (!fp_.walls_evolve) {
-    const std::size_t vol = p_.add_field("wall_volume");
+    const std::size_t vol = p_.add_field("wall_volume", "m^2");
     for (std::size_t i = 0; i < p_.size(); ++i) p_.fields[vol][i] = p_.m[i] / p_.rho[i];
     int noslip = -1;
     if (needs_noslip_velocity(scene_)) {
-      noslip = static_cast<int>(p_.add_field("vx_noslip", kWork));
-      noslip_fields_ = {static_cast<std::size_t>(noslip), p_.add_field("vz_noslip", kWork)};
+      noslip = static_cast<int>(p_.add_field("vx_noslip", "m/s", kWork));
+      noslip_fields_ = {static_cast<std::size_t>(noslip), p_.add_field("vz_noslip", "m/s", kWork)};
     }
     wall_pass_ = build_wall_pass(scene_, fp_, vol, noslip);
   }

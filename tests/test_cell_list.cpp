@@ -133,7 +133,7 @@ void expect_tags_followed(const Particles& p, std::size_t field) {
 TEST(CellList, SortIsPermutationMovingAllFields) {
   Particles p = random_points(kBox, 2000, 11, 1.0);
   p.allocate_work();
-  const std::size_t field = p.add_field("tag");
+  const std::size_t field = p.add_field("tag", "1");
   tag_fields(p, field);
   std::vector<std::pair<double, double>> before;
   for (std::size_t i = 0; i < p.size(); ++i) before.emplace_back(p.x[i], p.z[i]);

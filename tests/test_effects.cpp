@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "coupling/body_coupling.hpp"
 #include "physics_helpers.hpp"
 #include "scene/effects.hpp"
 #include "scene/scene_loader.hpp"
@@ -95,6 +96,20 @@ TEST(EffectRegistry, EffectsWithoutAPrePassAddNone) {
     const Simulation sim(load_scene_text(kScene, "t.toml", {std::string("physics.viscosity=") + viscosity}));
     EXPECT_TRUE(sim.pre_passes().empty()) << viscosity;
   }
+}
+
+// Snapshots and their units come from the field table: every field a scene's effects, walls,
+// bodies, materials and integrators add carries its unit.
+TEST(EffectRegistry, EveryParticleFieldHasAUnit) {
+  const std::vector<std::vector<std::string>> scenes = {
+      {"physics.viscosity={model=\"laminar_sps\", nu=1e-6}", "physics.boundary=\"adami\"", "time.integrator=\"verlet\""},
+      {"physics.density_diffusion={model=\"fourtakas\", delta=0.1}", "time.integrator=\"predictor_corrector\""}};
+  for (const auto& sets : scenes) {
+    const Simulation sim(test::load_case("dam_break.toml", sets));
+    for (const FieldInfo& f : sim.particles().table()) EXPECT_FALSE(f.unit.empty()) << f.name;
+  }
+  const CoupledRun bodies = build_run(test::load_case("floating_box.toml"));
+  for (const FieldInfo& f : bodies.sim->particles().table()) EXPECT_FALSE(f.unit.empty()) << f.name;
 }
 
 }  // namespace

@@ -98,7 +98,7 @@ void expect_integrates_named_field() {
   Particles p;
   p.add(0.0, 0.0, 1000.0, 1.0, Kind::fluid);
   p.add(1.0, 0.0, 1000.0, 1.0, Kind::wall);
-  const std::size_t q = p.add_integrated_field("q");
+  const std::size_t q = p.add_integrated_field("q", "1");
   ASSERT_EQ(p.table().back().name, "dq/dt");
   p.allocate_work();
   Scheme scheme(1000.0, false);

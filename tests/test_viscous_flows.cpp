@@ -256,7 +256,7 @@ TEST(Periodic, CopyGivesEachImageItsOriginalsField) {
   const Scene s = periodic_box();
   const Simulation sim(s);
   Particles p = sim.particles();
-  const std::size_t f = p.add_field("probe", kWork);
+  const std::size_t f = p.add_field("probe", "1", kWork);
   CellList cells = sim.cells();
   PeriodicImages images(s, cells.cell());
   images.add(p);

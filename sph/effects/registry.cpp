@@ -59,7 +59,7 @@ void add_material_viscosity(const Build& b, Particles& p) {
   const std::vector<double> nu = material_nu(b);
   if (std::all_of(nu.begin(), nu.end(), [&](double v) { return v == nu.front(); })) return;
   const double* mat = b.fp.materials(p);
-  const std::size_t k = p.add_field("nu");
+  const std::size_t k = p.add_field("nu", "m^2/s");
   for (std::size_t i = 0; i < p.size(); ++i) p.fields[k][i] = nu[static_cast<std::size_t>(mat[i])];
 }
 
@@ -97,8 +97,8 @@ const Rows<AnyViscosity> viscosities = {
      // its SPS stress pass: nu_t and tau/rho^2 (sph/effects/laminar_sps.hpp)
      [](const Build& b, Particles& p, PrePasses& passes) {
        add_material_viscosity(b, p);
-       const std::size_t first = p.add_field("nu_t", kWork);
-       for (const char* name : {"tau_rho2_xx", "tau_rho2_xz", "tau_rho2_zz"}) p.add_field(name, kWork);
+       const std::size_t first = p.add_field("nu_t", "m^2/s", kWork);
+       for (const char* name : {"tau_rho2_xx", "tau_rho2_xz", "tau_rho2_zz"}) p.add_field(name, "m^5/kg/s^2", kWork);
        const SpsConstants c = sps_constants(b.c["cs"], b.c["ci"], b.s.dx);
        const auto pass = [&](auto k) -> std::unique_ptr<PrePass> {
          return std::make_unique<SpsStressPass<decltype(k)>>(k, c, first);

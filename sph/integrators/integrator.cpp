@@ -8,6 +8,7 @@ namespace keel {
 namespace {
 bool is_fluid(const Particles& p, std::size_t i) { return p.kind[i] == static_cast<std::uint8_t>(Kind::fluid); }
 constexpr const char* kStartFields[] = {"x_start", "z_start", "vx_start", "vz_start", "rho_start"};
+constexpr const char* kStartUnits[] = {"m", "m", "m/s", "m/s", "kg/m^3"};
 }  // namespace
 
 std::vector<Integrator::Extra> Integrator::extra_fields(Particles& p, const char* suffix, unsigned flags) {
@@ -16,13 +17,13 @@ std::vector<Integrator::Extra> Integrator::extra_fields(Particles& p, const char
   for (const FieldInfo& f : p.table())
     if (f.flags & kIntegrated) integrated.emplace_back(f.name, f);
   for (const auto& [name, f] : integrated)
-    extra.push_back({static_cast<std::size_t>(f.extra), static_cast<std::size_t>(f.rate), p.add_field(name + suffix, flags)});
+    extra.push_back({static_cast<std::size_t>(f.extra), static_cast<std::size_t>(f.rate), p.add_field(name + suffix, f.unit, flags)});
   return extra;
 }
 
 void Integrator::attach(Particles& p) {
-  start_ = p.add_field(kStartFields[0], kWork);
-  for (int k = 1; k < 5; ++k) p.add_field(kStartFields[k], kWork);
+  start_ = p.add_field(kStartFields[0], kStartUnits[0], kWork);
+  for (int k = 1; k < 5; ++k) p.add_field(kStartFields[k], kStartUnits[k], kWork);
   extra_ = extra_fields(p, "_start", kWork);
 }
 

@@ -7,9 +7,9 @@
 namespace keel {
 
 void LeapfrogVerlet::attach(Particles& p) {
-  prev_ = p.add_field("vx_prev");
-  p.add_field("vz_prev");
-  p.add_field("rho_prev");
+  prev_ = p.add_field("vx_prev", "m/s");
+  p.add_field("vz_prev", "m/s");
+  p.add_field("rho_prev", "kg/m^3");
   std::copy(p.vx.begin(), p.vx.end(), p.fields[prev_].begin());
   std::copy(p.vz.begin(), p.vz.end(), p.fields[prev_ + 1].begin());
   std::copy(p.rho.begin(), p.rho.end(), p.fields[prev_ + 2].begin());
