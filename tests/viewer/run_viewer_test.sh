@@ -26,4 +26,15 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 display=$(tr -d '[:space:]' <"$work/display")
-DISPLAY=":$display" pvpython "$(dirname "$0")/paraview_reads_snapshots.py" "$work/out" "$work/particles.png"
+# Debian's ParaView 5.11 now and then fails to open the X display that xdpyinfo opens every time
+# ("bad X server connection", SIGABRT; about 1 run in 3 on a loaded 2-core machine): that start-up
+# failure alone is retried, up to three times; any other failure fails the test.
+for attempt in 1 2 3; do
+  status=0
+  DISPLAY=":$display" pvpython "$(dirname "$0")/paraview_reads_snapshots.py" "$work/out" "$work/particles.png" \
+    >"$work/pvpython.log" 2>&1 || status=$?
+  cat "$work/pvpython.log"
+  if [ "$status" -eq 0 ] || ! grep -q "bad X server connection" "$work/pvpython.log"; then exit "$status"; fi
+  echo "viewer test: pvpython could not open the display (attempt $attempt), retrying" >&2
+done
+exit "$status"
