@@ -180,6 +180,11 @@ add_test(NAME Fuzz.ShippedSceneMutantsExitZeroOrTwo
                  ${CMAKE_SOURCE_DIR} --mutants 2000 --seed 13)
 set_tests_properties(Fuzz.ShippedSceneMutantsExitZeroOrTwo PROPERTIES LABELS "fuzz;scene" TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+# validation: the Python validation scripts' --help without numpy, matplotlib or h5py, and the
+# one-line message naming the Debian package of a missing one (its own label, and `unit`)
+add_test(NAME Validation.WithoutNumpyMatplotlibH5py
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/validation/without_modules.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Validation.WithoutNumpyMatplotlibH5py PROPERTIES LABELS "unit;validation" TIMEOUT 300)
 include(GoogleTest)
 # Labels: `unit` (fast, also run under the sanitizers), `integration` (physics against references
 # and theory, and the executable end to end), `stability` (hard cases). One OpenMP thread per test: ctest runs tests side by

@@ -17,14 +17,20 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import deps  # noqa: E402  (validation/deps.py)
+
+np = plt = None  # numpy and matplotlib.pyplot: bound by load_modules() once the arguments are parsed
+
+
+def load_modules():
+    global np, plt
+    np, matplotlib = deps.require("cylinder_tank.py", "numpy", "matplotlib")
+    plt = matplotlib.pyplot
+
+
 G = 9.81
 R_TANK, A_BODY, CENTRE = 0.25, 0.02614, (0.3, 0.3)
 
@@ -114,6 +120,7 @@ def main():
     ap.add_argument("--rerun", action="store_true")
     ap.add_argument("--curvature", action="store_true", help="the paper's law with the curvature-aware test")
     args = ap.parse_args()
+    load_modules()
     os.makedirs(args.out, exist_ok=True)
     paper = ["contact.curvature=true"] if args.curvature else []
     bullet = ['contact={model="bullet", restitution=0.0}']

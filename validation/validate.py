@@ -33,19 +33,23 @@ import tomllib
 from dataclasses import dataclass, field
 from typing import Callable
 
-import h5py
-import numpy as np
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import matplotlib.ticker  # noqa: E402
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path[:0] = [HERE, os.path.join(ROOT, "scripts")]
-import cylinder_tank as ct  # noqa: E402  (validation/, the dry theory and the wet ledger)
-import front_errors as fe  # noqa: E402  (scripts/, the dam-break front errors and reference reader)
+import deps  # noqa: E402  (validation/deps.py)
+
+# numpy, h5py, matplotlib and the modules that need them: bound by load_modules() once the
+# arguments are parsed
+np = h5py = matplotlib = plt = ct = fe = None
+
+
+def load_modules():
+    global np, h5py, matplotlib, plt, ct, fe
+    np, matplotlib, h5py = deps.require("validate.py", "numpy", "matplotlib", "h5py")
+    plt = matplotlib.pyplot
+    import cylinder_tank as ct  # validation/, the dry theory and the wet ledger
+    import front_errors as fe  # scripts/, the dam-break front errors and reference reader
+    ct.load_modules()
 
 G = 9.81
 NAN = float("nan")
@@ -257,8 +261,7 @@ KO_MPS = "koshizuka_oka_1996_front_mps_numerical_pysph.csv"
 def front_error(ref_file, t_max, combine):
     """The relative front errors at the reference points with T <= t_max (front_errors.errors, as
     the physics test), combined by `combine` (rms or signed_max)."""
-    ref = fe.reference(ref_file)
-    return lambda run: combine(fe.errors(*fe.front_curve(run.dir), ref, t_max=t_max))
+    return lambda run: combine(fe.errors(*fe.front_curve(run.dir), fe.reference(ref_file), t_max=t_max))
 
 
 def draw_front_references(ax, runs):
@@ -301,15 +304,14 @@ def impulse(T, p, window):
 def zhou_error(probe, what):
     """Relative error of the rise time, the peak (of the moving average) or the impulse (integral
     of p over the reference's time span) at a sensor, against the Buchner file."""
-    ref = fe.reference(BUCHNER[probe])
-    ref = ref[np.argsort(ref[:, 0], kind="stable")]  # a few digitised rows are out of order
-    span = (ref[0, 0], ref[-1, 0])
-    measure = {"rise": rise_time,
-               "peak": lambda T, p: peak(T, p, PEAK_WINDOW[probe]),
-               "impulse": lambda T, p: impulse(T, p, span)}[what]
-    expected = measure(ref[:, 0], ref[:, 1])
-
     def value(run):
+        ref = fe.reference(BUCHNER[probe])
+        ref = ref[np.argsort(ref[:, 0], kind="stable")]  # a few digitised rows are out of order
+        span = (ref[0, 0], ref[-1, 0])
+        measure = {"rise": rise_time,
+                   "peak": lambda T, p: peak(T, p, PEAK_WINDOW[probe]),
+                   "impulse": lambda T, p: impulse(T, p, span)}[what]
+        expected = measure(ref[:, 0], ref[:, 1])
         T, p = pressure_nd(run, probe)
         return measure(T, smoothed(T, p, SMOOTH) if what == "peak" else p) / expected - 1
     return value
@@ -417,10 +419,10 @@ def wedge_windows(run):
 
 
 def wedge_ratio(theory_factor, combine):
-    """combine over the windows of F / (theory_factor * von Karman), e.g. min of F/F_vK."""
+    """combine ("min" or "max", numpy's) over the windows of F / (theory_factor * von Karman)."""
     def value(run):
         t, f = run.memo("windows", lambda: wedge_windows(run))
-        return combine(f / (theory_factor * von_karman_rate(run.rho0) * t)) if len(t) >= 3 else NAN
+        return getattr(np, combine)(f / (theory_factor * von_karman_rate(run.rho0) * t)) if len(t) >= 3 else NAN
     return value
 
 
@@ -448,8 +450,8 @@ def wedge_velocity_curve(run):
 
 
 def velocity_error_at(ms):
-    ref = fe.reference(YETTOU)
     def value(run):
+        ref = fe.reference(YETTOU)
         t, v = wedge_velocity_curve(run)
         expected = np.interp(ms, ref[:, 0], ref[:, 1])
         return np.interp(ms, t, v) / expected - 1
@@ -827,9 +829,9 @@ CASES = {
         compared="vertical force, averaged over 1 ms windows from 0.3 to 0.7 of Wagner's chine-wetting time "
                  "(14.9 ms), between 0.8 × von Kármán and 1.2 × Wagner (the physics test's band)",
         levels=ladder("B/dx", 0.5, [25, 50, 100]), fine=ladder("B/dx", 0.5, [200]),
-        metrics=[Metric("min F / F_vK", wedge_ratio(1.0, np.min), 0.8, "min", "{:.3f}",
+        metrics=[Metric("min F / F_vK", wedge_ratio(1.0, "min"), 0.8, "min", "{:.3f}",
                         "ctest WedgeImposed.ForceBetweenVonKarmanAndWagner"),
-                 Metric("max F / F_Wagner", wedge_ratio(math.pi ** 2 / 4, np.max), 1.2, "max", "{:.3f}",
+                 Metric("max F / F_Wagner", wedge_ratio(math.pi ** 2 / 4, "max"), 1.2, "max", "{:.3f}",
                         "ctest WedgeImposed.ForceBetweenVonKarmanAndWagner")],
         panels=[Panel("vertical force (0.2 ms moving average)", "t (ms)", "F_z (kN/m)", wedge_force_curve,
                       draw_wedge_theory)],
@@ -1294,6 +1296,7 @@ def main():
     ap.add_argument("--sweep", action="append", default=[], metavar="[CASE:]KEY=V1,V2,...")
     ap.add_argument("--report", default=os.path.join(HERE, "report"))
     args = ap.parse_args()
+    load_modules()
     names = [c.strip() for c in args.cases.split(",") if c.strip()]
     unknown = [c for c in names if c not in CASES]
     if unknown:
