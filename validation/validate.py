@@ -870,9 +870,10 @@ CASES = {
         panels=[Panel("total − E(0) (−unaccounted)", "t (s)", "J/m", wet_curve("total"), draw_zero),
                 Panel("body kinetic + potential − E(0)", "t (s)", "J/m", wet_curve("body"), draw_zero)],
         variants={"paper": [], "bullet": [BULLET]},
-        note="Measured at dx = 3 and 2.5 mm: the water stops the cylinder before it reaches the wall "
-             "(bodies/contacts.csv has no event), so both contact models give the same run; about a "
-             "third of the unaccounted energy goes in the ~20 ms of the water entry (jets and spray)."),
+        note="At dx = 3 mm the cylinder hits the wall just above the water at t = 0.2349 s with the "
+             "paper's law and at 0.2364 s with Bullet's (bodies/contacts.csv), so the two models' runs "
+             "differ from then on; about a third of the unaccounted energy goes in the ~20 ms of the "
+             "water entry (jets and spray)."),
 }
 
 
