@@ -180,6 +180,12 @@ add_test(NAME Fuzz.ShippedSceneMutantsExitZeroOrTwo
                  ${CMAKE_SOURCE_DIR} --mutants 2000 --seed 13)
 set_tests_properties(Fuzz.ShippedSceneMutantsExitZeroOrTwo PROPERTIES LABELS "fuzz;scene" TIMEOUT 300
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+# Every `--set` a shipped scene's or sweep's comments show is accepted by `keel check` (labels
+# unit and scene)
+add_test(NAME SceneHints.EverySetInTheCasesCommentsIsAccepted
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/hints/check_scene_hints.py $<TARGET_FILE:keel> ${CMAKE_SOURCE_DIR})
+set_tests_properties(SceneHints.EverySetInTheCasesCommentsIsAccepted PROPERTIES LABELS "unit;scene" TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
 # validation: the Python validation scripts' --help without numpy, matplotlib or h5py, and the
 # one-line message naming the Debian package of a missing one (its own label, and `unit`)
 add_test(NAME Validation.WithoutNumpyMatplotlibH5py
