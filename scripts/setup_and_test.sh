@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Fresh machine → tested build: installs dependencies, builds Release and runs the whole suite
-# (labels unit, integration, stability, viewer: ParaView reads the output), installs it into a
+# (labels unit, integration, stability, fuzz: the scene fuzzer, validation: the validation
+# scripts without numpy, matplotlib or h5py, viewer: ParaView reads the output; the folder labels
+# sph, bodies, coupling, scene, io, app select the same tests by folder), installs it into a
 # temporary prefix and builds and runs tests/consumer/ against it (find_package(keel), keel::sph),
 # then builds with AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/ and runs
 # the unit tests under them.
