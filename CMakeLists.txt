@@ -191,6 +191,11 @@ set_tests_properties(SceneHints.EverySetInTheCasesCommentsIsAccepted PROPERTIES 
 add_test(NAME Validation.WithoutNumpyMatplotlibH5py
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/validation/without_modules.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(Validation.WithoutNumpyMatplotlibH5py PROPERTIES LABELS "unit;validation" TIMEOUT 300)
+# scripts: the labels scripts/setup_and_test.sh names are those ctest defines
+add_test(NAME Scripts.SetupScriptNamesTheTestLabels
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/labels/setup_script_labels.py ${CMAKE_CTEST_COMMAND}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(Scripts.SetupScriptNamesTheTestLabels PROPERTIES LABELS "unit;scripts" TIMEOUT 120)
 include(GoogleTest)
 # Labels: `unit` (fast, also run under the sanitizers), `integration` (physics against references
 # and theory, and the executable end to end), `stability` (hard cases). One OpenMP thread per test: ctest runs tests side by

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Fresh machine → tested build: installs dependencies, builds Release and runs the whole suite
-# (labels unit, integration, stability, fuzz: the scene fuzzer, validation: the validation
-# scripts without numpy, matplotlib or h5py, viewer: ParaView reads the output; the folder labels
-# sph, bodies, coupling, scene, io, app select the same tests by folder), installs it into a
-# temporary prefix and builds and runs tests/consumer/ against it (find_package(keel), keel::sph),
-# then builds with AddressSanitizer and UndefinedBehaviorSanitizer into build-sanitize/ and runs
-# the unit tests under them.
+# Fresh machine → tested build: installs dependencies, builds Release and runs the whole suite,
+# installs it into a temporary prefix and builds and runs tests/consumer/ against it
+# (find_package(keel), keel::sph), then builds with AddressSanitizer and
+# UndefinedBehaviorSanitizer into build-sanitize/ and runs the unit tests under them.
+# Test labels (ctest -L): unit, integration, stability, fuzz (the scene fuzzer), validation (the
+# validation scripts without numpy, matplotlib or h5py), scripts (this list against ctest's),
+# viewer (ParaView reads the output); folders: sph, bodies, coupling, scene, io, app.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh --viewer
