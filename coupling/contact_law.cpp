@@ -32,7 +32,7 @@ double kinetic(const BulletWorld& w, int k) {
 // centre of mass). An impact is applied whenever a body enters the zone approaching the solid,
 // whatever n·F (else it would go through a ceiling). A body inside the zone is moved
 // back to its border. v1 already holds this step's dt F/M (the law runs after Bullet's
-// velocity update), and the change is applied as an impulse at the contact point.
+// velocity update), and the change is applied as impulses (see impulse).
 class PaperContact final : public ContactModel {
  public:
   PaperContact(const ContactSpec& spec, BulletWorld& world, std::vector<BodySpec::Motion> motions)
@@ -82,11 +82,13 @@ class PaperContact final : public ContactModel {
 
   int other_body(int solid) const { return solid - w_.walls(); }  // < 0: a wall
 
-  // Normal and tangential velocity of body a relative to the solid at the contact point.
+  // The normal velocity of body a relative to the solid at the contact point (with its spin),
+  // and the tangential velocity of its centre relative to the solid there.
   std::pair<double, double> relative(int a, int b, const ContactPoint& h) const {
-    const Vec2 ua = velocity(w_, a), ub = b >= 0 ? w_.velocity_at(b, h.point) : Vec2{0, 0};
-    const double wx = ua[0] - ub[0], wz = ua[1] - ub[1], nx = h.normal[0], nz = h.normal[1];
-    return {wx * nx + wz * nz, -wx * nz + wz * nx};
+    const Vec2 ub = b >= 0 ? w_.velocity_at(b, h.point) : Vec2{0, 0};
+    const Vec2 pa = w_.velocity_at(a, h.point), ca = velocity(w_, a);
+    const double nx = h.normal[0], nz = h.normal[1];
+    return {(pa[0] - ub[0]) * nx + (pa[1] - ub[1]) * nz, -(ca[0] - ub[0]) * nz + (ca[1] - ub[1]) * nx};
   }
 
   // Whether a contact that lasts is kept (see the class comment).
@@ -141,16 +143,39 @@ class PaperContact final : public ContactModel {
     if (changed) record({time_, k, h.solid, !persisting, vn, vt, before, before - after});
   }
 
-  // Eqs. 16–17 as an impulse at the contact point (the reduced mass with a free body).
+  // Seed Eqs. 16–17 as two impulses, each of which can only take kinetic energy for r, f ≤ 1:
+  // Eq. 16 at the contact point, sized by the point's effective mass (the lever arm r × n
+  // turns the body: an impulse sized by the mass alone gives a corner impact spin energy
+  // from nowhere); Eq. 17 through the centres, as it sets the body's velocity (Eqs. 18–19),
+  // which leaves the point's normal velocity as Eq. 16 set it.
   bool impulse(int a, int b, const ContactPoint& h, double vn, double vt, bool persisting) {
     const double vn2 = vn < 0 ? -spec_.restitution * vn : vn;
     const double vt2 = persisting ? vt : spec_.friction * vt;
     const double dn = vn2 - vn, dtan = vt2 - vt, inv_b = b >= 0 ? w_.inverse_mass(b) : 0.0;
-    const double m = 1.0 / (w_.inverse_mass(a) + inv_b), nx = h.normal[0], nz = h.normal[1];
-    const Vec2 J{m * (dn * nx - dtan * nz), m * (dn * nz + dtan * nx)};
-    w_.apply_impulse(a, J, h.point);
-    if (inv_b > 0) w_.apply_impulse(b, {-J[0], -J[1]}, h.point);
+    const double nx = h.normal[0], nz = h.normal[1];
+    const double jn = dn / (w_.inverse_mass(a) + turning(a, h) + (inv_b > 0 ? inv_b + turning(b, h) : 0.0));
+    const double jt = dtan / (w_.inverse_mass(a) + inv_b);
+    push_pair(a, b, {jn * nx, jn * nz}, h.point, h.point);
+    push_pair(a, b, {-jt * nz, jt * nx}, centre(a), b >= 0 ? centre(b) : h.point);
     return dn != 0 || dtan != 0;
+  }
+
+  Vec2 centre(int k) const {
+    const BodyState s = w_.state(k);
+    return {s.x, s.z};
+  }
+
+  // 1/m_eff − 1/m of body k at the contact point along its normal: (r × n)² / I
+  double turning(int k, const ContactPoint& h) const {
+    const Vec2 c = centre(k);
+    const double arm = (h.point[0] - c[0]) * h.normal[1] - (h.point[1] - c[1]) * h.normal[0];
+    return w_.inverse_inertia(k) * arm * arm;
+  }
+
+  // J on body a at pa, −J on a free body b at pb
+  void push_pair(int a, int b, Vec2 J, Vec2 pa, Vec2 pb) {
+    w_.apply_impulse(a, J, pa);
+    if (b >= 0 && w_.inverse_mass(b) > 0) w_.apply_impulse(b, {-J[0], -J[1]}, pb);
   }
 
   // Back to the border of the zone, along n (shared by mass with a free body).
@@ -233,12 +258,16 @@ class BulletContact final : public ContactModel {
     for (std::size_t k = 0; k < tally_.size(); ++k) tally_[k].lost += tally_[k].offered - kinetic(w_, static_cast<int>(k));
   }
 
-  // one event per body and SPH step, whatever the number of Bullet steps in it
+  // one event per body and SPH step, whatever the number of Bullet steps in it; an impact is
+  // the first step of a contact: one with a loss after one without (a lasting contact takes
+  // some energy at every step, if only the h F/M it cancels)
   void record_losses() {
     for (std::size_t k = 0; k < tally_.size(); ++k) {
       Tally& t = tally_[k];
-      if (std::abs(t.lost) > 1e-12) record({time_, static_cast<int>(k), -1, false, 0, 0, t.first, t.lost});
+      const bool touching = std::abs(t.lost) > 1e-12;
+      if (touching) record({time_, static_cast<int>(k), -1, !t.touched, 0, 0, t.first, t.lost});
       t = Tally{};
+      t.touched = touching;
     }
   }
 
@@ -246,9 +275,10 @@ class BulletContact final : public ContactModel {
   static constexpr int kSubsteps = 10;
 
   // per body, over one SPH step: the kinetic energy offered to the solver at its first and at
-  // the current Bullet step, and what the contacts took
+  // the current Bullet step, what the contacts took, and whether they took any at the last step
   struct Tally {
     double first = -1, offered = 0, lost = 0;
+    bool touched = false;
   };
 
   BulletWorld& w_;
